@@ -57,6 +57,25 @@ DecayRun run_decay(const solver::CaseFile& case_file, const std::string& channel
   return run;
 }
 
+const std::vector<MethodSetting>& suite_methods() {
+  static const std::vector<MethodSetting> methods = {
+      {"central-difference", {}},
+      {"newmark", {{"beta", 0.25}, {"gamma", 0.5}}},
+      {"newmark", {{"beta", 1.0 / 6.0}, {"gamma", 0.5}}},
+      {"park", {}},
+      {"rk4", {}},
+      {"wilson", {{"theta", 1.5}}},
+      {"houbolt", {}},
+      {"trapezoid2", {}},
+      {"generalized-alpha", {}},
+      {"bathe", {}},
+      {"cvode", {}},
+      {"ida", {}},
+      {"arkode-dirk", {}},
+  };
+  return methods;
+}
+
 std::string setting_label(const MethodSetting& setting) {
   std::ostringstream out;
   out << setting.method;

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "benchmarks/decay_analysis.h"
 #include "solver/case_file.h"
@@ -40,6 +41,12 @@ struct MethodSetting {
   std::string method;
   integrators::Parameters params;
 };
+
+/// The methods every suite compares, in the order of the paper's §5 and then the adaptive
+/// SUNDIALS solvers: central difference, Newmark β = ¼ and ⅙, Park, RK4, Wilson θ = 1.5,
+/// Houbolt, two-cycle trapezoid, generalized-α, Bathe, cvode, ida, arkode-dirk. HHT, whose γ
+/// each suite sweeps in its own way, is not in the list.
+const std::vector<MethodSetting>& suite_methods();
 
 /// "hht gamma=0.15" (no parameters: the name alone).
 std::string setting_label(const MethodSetting& setting);

@@ -116,21 +116,7 @@ SuiteOutput run_decay_suite(const DecaySuiteOptions& options) {
     }
   }
 
-  const std::vector<MethodSetting> others = {
-      {"central-difference", {}},
-      {"newmark", {{"beta", 0.25}, {"gamma", 0.5}}},
-      {"newmark", {{"beta", 1.0 / 6.0}, {"gamma", 0.5}}},
-      {"park", {}},
-      {"rk4", {}},
-      {"wilson", {{"theta", 1.5}}},
-      {"houbolt", {}},
-      {"trapezoid2", {}},
-      {"generalized-alpha", {}},
-      {"bathe", {}},
-      {"cvode", {}},
-      {"ida", {}},
-      {"arkode-dirk", {}},
-  };
+  const std::vector<MethodSetting>& others = suite_methods();
   md << "\n### Every method\n\n"
         "| method | step | verdict | x1 | x2 | x3 | x4 | x5 | Λ13 | Λ35 | Λ15 | Λ24 | Λø | D | "
         "period [s] | steps | force evals | wall [s] |\n"

@@ -23,20 +23,8 @@ solver::RunReport run_track(const MethodSetting& setting, double dt, double dura
 }  // namespace
 
 SuiteOutput run_speed_suite(const SpeedOptions& options) {
-  const std::vector<MethodSetting> settings = {{"central-difference", {}},
-                                               {"newmark", {{"beta", 0.25}, {"gamma", 0.5}}},
-                                               {"newmark", {{"beta", 1.0 / 6.0}, {"gamma", 0.5}}},
-                                               {"hht", {{"gamma", 0.15}}},
-                                               {"wilson", {{"theta", 1.5}}},
-                                               {"houbolt", {}},
-                                               {"park", {}},
-                                               {"rk4", {}},
-                                               {"trapezoid2", {}},
-                                               {"generalized-alpha", {}},
-                                               {"bathe", {}},
-                                               {"cvode", {}},
-                                               {"ida", {}},
-                                               {"arkode-dirk", {}}};
+  std::vector<MethodSetting> settings = suite_methods();
+  settings.insert(settings.begin() + 3, {"hht", {{"gamma", 0.15}}});
   const auto decay_case = solver::load_case(contact::data_path("cases/decay_3mm.json"));
   solver::Simulation decay_simulation(decay_case);
   const LinearisedSystem lin = linearise(decay_simulation.system());

@@ -81,22 +81,10 @@ SuiteOutput run_work_precision_suite(const WorkPrecisionOptions& options) {
   if (!reference.complete) {
     throw std::runtime_error("work-precision: the reference run failed: " + reference.reason);
   }
-  const std::vector<MethodSetting> settings = {{"central-difference", {}},
-                                               {"newmark", {}},
-                                               {"newmark", {{"beta", 1.0 / 6.0}}},
-                                               {"hht", {{"gamma", 0.15}}},
-                                               {"hht-paper", {{"gamma", 0.15}}},
-                                               {"wilson", {{"theta", 1.5}}},
-                                               {"houbolt", {}},
-                                               {"park", {}},
-                                               {"rk4", {}},
-                                               {"trapezoid2", {}},
-                                               {"generalized-alpha", {}},
-                                               {"bathe", {}},
-                                               {"cvode", {}},
-                                               {"ida", {}},
-                                               {"arkode-dirk", {}},
-                                               {"arkode-erk", {}}};
+  std::vector<MethodSetting> settings = suite_methods();
+  settings.insert(settings.begin() + 3,
+                  {{"hht", {{"gamma", 0.15}}}, {"hht-paper", {{"gamma", 0.15}}}});
+  settings.push_back({"arkode-erk", {}});
 
   SuiteOutput out;
   out.json = {
