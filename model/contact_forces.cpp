@@ -1,5 +1,7 @@
 #include "model/contact_forces.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "contact/hertz.h"
@@ -48,7 +50,8 @@ void contact_forces(const WheelsetMotion& m, const contact::GeometryPoint& g,
   const double r_l = g.left.rolling_radius, r_r = g.right.rolling_radius;
   out.r0 = s.rolling_radius == RollingRadiusChoice::kMean ? 0.5 * (r_l + r_r)  // (1)
                                                           : s.nominal_radius;
-  const auto creep = creepages(m, g, rates, out.r0);  // (2)
+  const std::array<ContactAngle, 2> angle = {contact_angle(g, 0), contact_angle(g, 1)};
+  const auto creep = creepages(m, g, rates, out.r0, angle);  // (2)
   const WheelLoads Q = wheel_loads(loads.F_z, loads.F_zpl, loads.F_zpr, m.y, g.left.rail_lateral,
                                    g.right.rail_lateral, s.a_p);  // (8)–(9)
 
@@ -61,11 +64,12 @@ void contact_forces(const WheelsetMotion& m, const contact::GeometryPoint& g,
   nin.r_l = r_l;
   nin.r_r = r_r;
   nin.a = s.a;
-  nin.theta_l = track_plane_contact_angle(g, 0);
-  nin.theta_r = track_plane_contact_angle(g, 1);
+  nin.cos_theta_l = angle[0].cos_theta;
+  nin.sin_theta_l = angle[0].sin_theta;
+  nin.cos_theta_r = angle[1].cos_theta;
+  nin.sin_theta_r = angle[1].sin_theta;
   const NormalForces gyro_only = normal_forces(nin);  // creep part of ΔN still zero
 
-  const double theta[2] = {nin.theta_l, nin.theta_r};
   const double N_star[2] = {gyro_only.N_l, gyro_only.N_r};
   contact::CreepForces F[2];
   for (int side = 0; side < 2; ++side) {
@@ -86,7 +90,7 @@ void contact_forces(const WheelsetMotion& m, const contact::GeometryPoint& g,
   for (int side = 0; side < 2; ++side) {
     const contact::WheelContact& w = side == 0 ? g.left : g.right;
     const double sigma = side == 0 ? -1.0 : 1.0;
-    const double c = std::cos(theta[side]), sn = std::sin(theta[side]);
+    const double c = angle[side].cos_theta, sn = angle[side].sin_theta;
     const double Tx = F[side].Fx, Ty = F[side].Fy, Mz = F[side].Mz;
     // Force on the wheel in the wheelset frame.
     const double fx = Tx;

@@ -8,9 +8,19 @@ double track_plane_contact_angle(const contact::GeometryPoint& g, int side) {
   return side == 0 ? g.left.contact_angle + g.roll : g.right.contact_angle - g.roll;
 }
 
+ContactAngle contact_angle(const contact::GeometryPoint& g, int side) {
+  ContactAngle out;
+  out.theta = track_plane_contact_angle(g, side);
+  out.cos_theta = std::cos(out.theta);
+  out.sin_theta = std::sin(out.theta);
+  out.sin_delta = std::sin(side == 0 ? g.left.contact_angle : g.right.contact_angle);
+  return out;
+}
+
 std::array<contact::Creepages, 2> creepages(const WheelsetMotion& m,
                                             const contact::GeometryPoint& g,
-                                            const ConstrainedRates& rates, double r0) {
+                                            const ConstrainedRates& rates, double r0,
+                                            const std::array<ContactAngle, 2>& angles) {
   std::array<contact::Creepages, 2> out;
   const double yaw_total = m.gamma0 + m.yaw;                                  // γ0 + γ
   const double yaw_rate_total = m.v0 * m.curvature + m.gamma0_rate + m.vyaw;  // ψ̇_tot
@@ -21,8 +31,7 @@ std::array<contact::Creepages, 2> creepages(const WheelsetMotion& m,
     const double upper = -sigma;                  // the paper's ± (upper sign: left)
     const double r = w.rolling_radius;
     const double l = w.wheel_lateral;
-    const double theta = track_plane_contact_angle(g, side);
-    const double c = std::cos(theta), s = std::sin(theta);
+    const double c = angles[side].cos_theta, s = angles[side].sin_theta;
     // Slip velocity of the wheel's contact point (0, σl, r) relative to the rail.
     const double vx = m.vx + m.v0 * (1.0 - r / r0 + upper * l * m.curvature) + r * m.vspin +
                       upper * l * (m.gamma0_rate + m.vyaw);           // (2) s1
@@ -33,7 +42,7 @@ std::array<contact::Creepages, 2> creepages(const WheelsetMotion& m,
     // The rolling rate acts about the (rolled) axle, so its share of the spin goes with the
     // axle-relative angle δ_i; the yaw rate with the track-plane angle θ_i.
     out[side].phi =
-        (yaw_rate_total * c + upper * rolling_rate * std::sin(w.contact_angle)) / m.v0;  // (2) s3
+        (yaw_rate_total * c + upper * rolling_rate * angles[side].sin_delta) / m.v0;  // (2) s3
   }
   return out;
 }

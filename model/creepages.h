@@ -30,9 +30,21 @@ struct ConstrainedRates {
 /// Contact angle of wheel side (0 left, 1 right) relative to the track plane: δ ± α.
 double track_plane_contact_angle(const contact::GeometryPoint& g, int side);
 
-/// (2), both wheels (index 0 left, 1 right). r0 [m] as chosen (VehicleParameters).
+/// The trigonometry of one contact, computed once per evaluation and shared by (2), (6)–(7)
+/// and the force projection.
+struct ContactAngle {
+  double theta = 0.0;      ///< θ_i = δ_i ± α, to the track plane [rad]
+  double cos_theta = 1.0;  ///< cos θ_i
+  double sin_theta = 0.0;  ///< sin θ_i
+  double sin_delta = 0.0;  ///< sin δ_i, δ_i to the axle
+};
+ContactAngle contact_angle(const contact::GeometryPoint& g, int side);
+
+/// (2), both wheels (index 0 left, 1 right). r0 [m] as chosen (VehicleParameters); `angles`
+/// from contact_angle(g, 0) and (g, 1).
 std::array<contact::Creepages, 2> creepages(const WheelsetMotion& motion,
                                             const contact::GeometryPoint& g,
-                                            const ConstrainedRates& rates, double r0);
+                                            const ConstrainedRates& rates, double r0,
+                                            const std::array<ContactAngle, 2>& angles);
 
 }  // namespace railsim::model

@@ -1,7 +1,5 @@
 #include "model/normal_forces.h"
 
-#include <cmath>
-
 namespace railsim::model {
 
 NormalForces normal_forces(const NormalForceInput& in) {
@@ -10,8 +8,8 @@ NormalForces normal_forces(const NormalForceInput& in) {
   NormalForces out;
   out.Qv_l = in.Q_l + dN;  // (6)
   out.Qv_r = in.Q_r - dN;  // (7)
-  out.N_l = (out.Qv_l + in.Ty_l * std::sin(in.theta_l)) / std::cos(in.theta_l);
-  out.N_r = (out.Qv_r - in.Ty_r * std::sin(in.theta_r)) / std::cos(in.theta_r);
+  out.N_l = (out.Qv_l + in.Ty_l * in.sin_theta_l) / in.cos_theta_l;
+  out.N_r = (out.Qv_r - in.Ty_r * in.sin_theta_r) / in.cos_theta_r;
   return out;
 }
 

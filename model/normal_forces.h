@@ -17,14 +17,15 @@
 namespace railsim::model {
 
 struct NormalForceInput {
-  double Q_l = 0.0, Q_r = 0.0;          ///< wheel loads (8)–(9) [N]
-  double I2 = 0.0;                      ///< wheelset spin inertia [kg·m²]
-  double Omega = 0.0;                   ///< Ω = v0/r0 [rad/s]
-  double yaw_rate_total = 0.0;          ///< ψ̇_tot [rad/s]
-  double r_l = 0.0, r_r = 0.0;          ///< rolling radii [m]
-  double Ty_l = 0.0, Ty_r = 0.0;        ///< lateral creep forces on the wheels [N]
-  double a = 0.75;                      ///< half the contact spacing [m]
-  double theta_l = 0.0, theta_r = 0.0;  ///< contact angles to the track plane [rad]
+  double Q_l = 0.0, Q_r = 0.0;    ///< wheel loads (8)–(9) [N]
+  double I2 = 0.0;                ///< wheelset spin inertia [kg·m²]
+  double Omega = 0.0;             ///< Ω = v0/r0 [rad/s]
+  double yaw_rate_total = 0.0;    ///< ψ̇_tot [rad/s]
+  double r_l = 0.0, r_r = 0.0;    ///< rolling radii [m]
+  double Ty_l = 0.0, Ty_r = 0.0;  ///< lateral creep forces on the wheels [N]
+  double a = 0.75;                ///< half the contact spacing [m]
+  /// cos θ_i, sin θ_i of the contact angles to the track plane.
+  double cos_theta_l = 1.0, sin_theta_l = 0.0, cos_theta_r = 1.0, sin_theta_r = 0.0;
 };
 
 struct NormalForces {

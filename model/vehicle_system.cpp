@@ -24,6 +24,20 @@ std::vector<int> wheelset_block(const VehicleModel& model, int k) {
   return dofs;
 }
 
+// Index of a wheelset coordinate in WheelsetState::generalized (x, y, spin, yaw).
+int contact_row(int coordinate) {
+  switch (coordinate) {
+    case kX:
+      return 0;
+    case kY:
+      return 1;
+    case kPitch:
+      return 2;
+    default:
+      return 3;
+  }
+}
+
 WheelsetContactSettings contact_settings(const VehicleModel& model) {
   const VehicleParameters& p = model.parameters();
   WheelsetContactSettings s;
@@ -47,11 +61,11 @@ VehicleSystem::VehicleSystem(const VehicleModel& model, double start_distance)
     : model_(model), start_distance_(start_distance) {
   work_.extended = Eigen::VectorXd::Zero(kExtended);
   work_.f_base = Eigen::VectorXd::Zero(kDof);
-  work_.f_pert = Eigen::VectorXd::Zero(kDof);
   work_.X = Eigen::VectorXd::Zero(kDof);
   work_.V = Eigen::VectorXd::Zero(kDof);
   work_.f_base_extended = Eigen::VectorXd::Zero(kExtended);
   work_.f_pert_extended = Eigen::VectorXd::Zero(kExtended);
+  track_.loads = Eigen::VectorXd::Zero(kExtended);
   settings_ = contact_settings(model);
   for (int i = 0; i < kBodies; ++i) {
     for (int c = 0; c < kCoordinatesPerBody; ++c) {
@@ -59,11 +73,17 @@ VehicleSystem::VehicleSystem(const VehicleModel& model, double start_distance)
       if (d >= 0) dof_to_extended_[d] = i * kCoordinatesPerBody + c;
     }
   }
+  for (std::size_t n = 0; n < model.elements().size(); ++n) {
+    const int k = model.elements()[n].body_a;
+    if (model.bodies()[k].kind != BodyKind::kWheelset) continue;
+    primary_of_[k].push_back(static_cast<int>(primary_.size()));
+    primary_.push_back(primary_coupling(model, static_cast<int>(n)));
+  }
+  track_.primary_vertical.assign(primary_.size(), 0.0);
   for (int k = 0; k < kWheelsets; ++k) {
-    block_of_[k] = wheelset_block(model, k);
-    for (std::size_t n = 0; n < model.elements().size(); ++n) {
-      if (model.elements()[n].body_a == k) primary_of_[k].push_back(static_cast<int>(n));
-    }
+    axle_box_[k] = {-1, -1};
+    for (int n : primary_of_[k]) axle_box_[k][primary_[n].side] = n;
+    vertical_force_columns(k);
   }
 
   std::vector<Eigen::Triplet<double>> entries;
@@ -97,11 +117,60 @@ VehicleSystem::VehicleSystem(const VehicleModel& model, double start_distance)
   channel_names_.push_back("track.cant");
 }
 
+void VehicleSystem::vertical_force_columns(int k) {
+  // The contact law reads the wheelset's y, γ and all four rates, but x and β only through
+  // the axle-box forces F_zp (creepages (2) have ẋ and β̇, not x and β), like the bogie's DOF.
+  const Body& ws = model_.bodies()[k];
+  const Body& bogie = model_.bodies()[ws.bogie];
+  std::vector<int> through_F[2];
+  for (int c : {kY, kYaw}) direct_columns_[k][0].push_back(ws.dof[c]);
+  for (int c : {kX, kPitch}) through_F[0].push_back(ws.dof[c]);
+  for (int c = 0; c < kCoordinatesPerBody; ++c) {
+    if (ws.dof[c] >= 0) direct_columns_[k][1].push_back(ws.dof[c]);
+  }
+  for (int d : bogie.dof) {
+    if (d < 0) continue;
+    through_F[0].push_back(d);
+    through_F[1].push_back(d);
+  }
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int d : through_F[pass]) {
+      VerticalForceColumn column;
+      column.dof = d;
+      for (int side = 0; side < 2; ++side) {
+        if (axle_box_[k][side] < 0) continue;
+        const PrimaryCoupling& p = primary_[axle_box_[k][side]];
+        for (int c = 0; c < 12; ++c) {
+          if (p.dof[c] == d) column.dF[side] += (pass == 0 ? p.k_z : p.b_z) * p.G_z[c];
+        }
+      }
+      vertical_columns_[k][pass].push_back(column);
+    }
+  }
+}
+
 void VehicleSystem::prepare_track(double t) {
+  if (t == track_.t) return;
+  track_.t = std::numeric_limits<double>::quiet_NaN();
   const double s_c = distance(t);
   for (int i = 0; i < kBodies; ++i) {
-    work_.track[i] = frame_track(model_.track(), s_c + model_.bodies()[i].x);
+    track_.track[i] = frame_track(model_.track(), s_c + model_.bodies()[i].x);
   }
+  track_.loads.setZero();
+  state_independent_loads(track_.loads);
+  // The primary elements' track input: its share of f and of F_zp.
+  for (std::size_t n = 0; n < primary_.size(); ++n) {
+    const PrimaryCoupling& p = primary_[n];
+    const SuspensionElement& e = model_.elements()[p.element];
+    Eigen::Vector3d d, d_rate;
+    element_track_input(e, d, d_rate);
+    const Eigen::Matrix<double, 12, 1> gen =
+        -e.G.transpose() * (e.k.cwiseProduct(d) + e.b.cwiseProduct(d_rate));
+    track_.loads.segment<6>(p.offset_a) += gen.head<6>();
+    track_.loads.segment<6>(p.offset_b) += gen.tail<6>();
+    track_.primary_vertical[n] = p.k_z * d.z() + p.b_z * d_rate.z();
+  }
+  track_.t = t;
 }
 
 void VehicleSystem::element_track_input(const SuspensionElement& e, Eigen::Vector3d& d,
@@ -110,12 +179,12 @@ void VehicleSystem::element_track_input(const SuspensionElement& e, Eigen::Vecto
   const Body& A = bodies[e.body_a];
   const double v0 = model_.speed();
   Eigen::Vector3d e_b, e_b_rate;
-  track_offset(work_.track[e.body_b], work_.track[e.body_a], e.point.x() - bodies[e.body_b].x,
+  track_offset(track_.track[e.body_b], track_.track[e.body_a], e.point.x() - bodies[e.body_b].x,
                e.point.y(), e.point.z(), v0, e_b, e_b_rate);
   d = e_b;
   d_rate = e_b_rate;
   if (A.kind == BodyKind::kWheelset) {  // the chordal yaw γ0 of (1) turns the axle box
-    const TrackPoint& tp = work_.track[e.body_a].point;
+    const TrackPoint& tp = track_.track[e.body_a].point;
     const double b = model_.parameters().half_wheelbase;
     const Eigen::Vector3d arm(-e.r_a.y(), e.r_a.x(), 0.0);
     d -= A.chord_sign * b * tp.curvature * arm;
@@ -123,7 +192,7 @@ void VehicleSystem::element_track_input(const SuspensionElement& e, Eigen::Vecto
   }
 }
 
-void VehicleSystem::state_independent_loads(Eigen::VectorXd& fe) const {
+void VehicleSystem::state_independent_loads(Eigen::VectorXd& fe) {
   const std::vector<Body>& bodies = model_.bodies();
   const VehicleParameters& p = model_.parameters();
   const double v0 = model_.speed();
@@ -140,11 +209,12 @@ void VehicleSystem::state_independent_loads(Eigen::VectorXd& fe) const {
   // Curve loads (11) and the frames' yaw acceleration on every body.
   for (int i = 0; i < kBodies; ++i) {
     const Body& b = bodies[i];
-    const TrackPoint& tp = work_.track[i].point;
+    const TrackPoint& tp = track_.track[i].point;
     const CurvingLoads cl = curving_loads(b.mass.m, tp.curvature, tp.cant_angle, v0, p.gravity);
     const int base = i * kCoordinatesPerBody;
     fe(base + kY) += cl.F_y;
     if (b.kind != BodyKind::kWheelset) fe(base + kZ) += cl.F_z - b.mass.m * p.gravity;
+    if (b.kind == BodyKind::kWheelset) track_.wheelset_F_z[i] = cl.F_z;  // (11)
     fe(base + kYaw) -= b.mass.I3 * v0 * v0 * tp.dcurvature;
     if (b.kind == BodyKind::kWheelset) {  // −I3 γ̈0 of (10), γ̈0 = ∓b C″ v0² (1)
       fe(base + kYaw) -= b.mass.I3 * b.chord_sign * p.half_wheelbase * tp.d2curvature * v0 * v0;
@@ -152,66 +222,62 @@ void VehicleSystem::state_independent_loads(Eigen::VectorXd& fe) const {
   }
 }
 
-void VehicleSystem::wheelset_loads(double t, int k, integrators::ConstVectorRef X,
-                                   integrators::ConstVectorRef V, Eigen::VectorXd& fe) {
-  const std::vector<Body>& bodies = model_.bodies();
-  const VehicleParameters& p = model_.parameters();
-  const double v0 = model_.speed();
+const GeometryAtY& VehicleSystem::geometry_at(double t, int k, double y) {
+  GeometryAtY& g = contact_.geometry[k];
+  if (y == g.y) return g;
   const contact::ContactGeometryTable& table = model_.contact_table();
-  const contact::GeometryPoint& centred = model_.centred_geometry();
-  const Body& ws = bodies[k];
-  WheelsetState& state = contact_.wheelsets[k];
-
-  // The wheelset's z and roll are not DOF: they follow the contact geometry at y.
-  const double y = X(ws.dof[kY]);
   if (!std::isfinite(y) || !table.contains(y)) {
     std::ostringstream msg;
-    msg << ws.name << ": lateral shift y = " << y << " m at t = " << t
+    msg << model_.bodies()[k].name << ": lateral shift y = " << y << " m at t = " << t
         << " s is outside the contact table (flange climbing or derailment)";
     throw std::runtime_error(msg.str());
   }
-  state.geometry = table.at(y);
-  const double y_lo = std::max(y - p.table_dy, table.points().front().y);
-  const double y_hi = std::min(y + p.table_dy, table.points().back().y);
+  const double dy = model_.parameters().table_dy;
+  g.y = std::numeric_limits<double>::quiet_NaN();
+  g.point = table.at(y);
+  const double y_lo = std::max(y - dy, table.points().front().y);
+  const double y_hi = std::min(y + dy, table.points().back().y);
   const contact::GeometryPoint lo = table.at(y_lo), hi = table.at(y_hi);
-  const double vy = V(ws.dof[kY]);
-  const double z = -(state.geometry.lift - centred.lift);  // z down, lift up
-  const double roll = state.geometry.roll - centred.roll;
-  const double z_rate = -(hi.lift - lo.lift) / (y_hi - y_lo) * vy;
-  const double roll_rate = (hi.roll - lo.roll) / (y_hi - y_lo) * vy;
+  g.lift_slope = (hi.lift - lo.lift) / (y_hi - y_lo);
+  g.roll_slope = (hi.roll - lo.roll) / (y_hi - y_lo);
+  g.y = y;
+  return g;
+}
 
-  // Its primary elements: the part K, B do not hold (z, roll, track input), and F_zp.
+void VehicleSystem::wheelset_loads(double t, int k, integrators::ConstVectorRef X,
+                                   integrators::ConstVectorRef V, Eigen::VectorXd& fe) {
+  const Body& ws = model_.bodies()[k];
+  const VehicleParameters& p = model_.parameters();
+  const double v0 = model_.speed();
+  const contact::GeometryPoint& centred = model_.centred_geometry();
+  WheelsetInput& in = contact_.inputs[k];
+
+  // The wheelset's z and roll are not DOF: they follow the contact geometry at y.
+  const double y = X(ws.dof[kY]);
+  const GeometryAtY& g = geometry_at(t, k, y);
+  const double vy = V(ws.dof[kY]);
+  in.z = -(g.point.lift - centred.lift);  // z down, lift up
+  in.roll = g.point.roll - centred.roll;
+  in.rates.z_rate = -g.lift_slope * vy;
+  in.rates.roll_rate = g.roll_slope * vy;
+  contact_.wheelsets[k].geometry = g.point;
+
+  // Its primary elements: the part K, B do not hold (z, roll), and F_zp (8)–(9).
   for (int n : primary_of_[k]) {
-    const SuspensionElement& e = model_.elements()[n];
-    Eigen::Vector3d d_track, d_track_rate;
-    element_track_input(e, d_track, d_track_rate);
-    Eigen::Matrix<double, 12, 1> held = Eigen::Matrix<double, 12, 1>::Zero(), held_rate = held;
-    held(kZ) = z;
-    held(kRoll) = roll;
-    held_rate(kZ) = z_rate;
-    held_rate(kRoll) = roll_rate;
-    const Eigen::Vector3d d_extra = e.G * held + d_track;
-    const Eigen::Vector3d v_extra = e.G * held_rate + d_track_rate;
-    const Eigen::Vector3d F_extra = e.k.cwiseProduct(d_extra) + e.b.cwiseProduct(v_extra);
-    const Eigen::Matrix<double, 12, 1> gen = -e.G.transpose() * F_extra;
-    fe.segment<6>(e.body_a * kCoordinatesPerBody) += gen.head<6>();
-    fe.segment<6>(e.body_b * kCoordinatesPerBody) += gen.tail<6>();
-    // Vertical force of the bogie on the axle box, + down, with the preload (8)–(9).
-    Eigen::Matrix<double, 12, 1> q = held, qd = held_rate;
-    for (int c = 0; c < kCoordinatesPerBody; ++c) {
-      const int da = bodies[e.body_a].dof[c], db = bodies[e.body_b].dof[c];
-      if (da >= 0) q(c) = X(da), qd(c) = V(da);
-      q(6 + c) = X(db);
-      qd(6 + c) = V(db);
-    }
-    const double d_z = (e.G * q).z() + d_track.z();
-    const double v_z = (e.G * qd).z() + d_track_rate.z();
-    (e.point.y() < 0.0 ? state.Fzp_l : state.Fzp_r) = e.preload.z() + e.k.z() * d_z + e.b.z() * v_z;
+    const PrimaryCoupling& c = primary_[n];
+    const Eigen::Matrix<double, 12, 1> gen = in.z * c.per_z + in.roll * c.per_roll +
+                                             in.rates.z_rate * c.per_z_rate +
+                                             in.rates.roll_rate * c.per_roll_rate;
+    fe.segment<6>(c.offset_a) += gen.head<6>();
+    fe.segment<6>(c.offset_b) += gen.tail<6>();
+    (c.side == 0 ? in.loads.F_zpl : in.loads.F_zpr) =
+        primary_vertical_force(c, X, V, in.z, in.roll, in.rates.z_rate, in.rates.roll_rate) +
+        track_.primary_vertical[n];
   }
 
   // Wheel–rail forces.
-  const TrackPoint& tp = work_.track[k].point;
-  WheelsetMotion m;
+  const TrackPoint& tp = track_.track[k].point;
+  WheelsetMotion& m = in.motion;
   m.x = X(ws.dof[kX]);
   m.y = y;
   m.spin = X(ws.dof[kPitch]);
@@ -225,15 +291,14 @@ void VehicleSystem::wheelset_loads(double t, int k, integrators::ConstVectorRef 
   m.gamma0 = ws.chord_sign * p.half_wheelbase * tp.curvature;             // (1)
   m.gamma0_rate = ws.chord_sign * p.half_wheelbase * tp.dcurvature * v0;  // (1)
   m.cant_angle = tp.cant_angle;
-  ConstrainedRates rates;
-  rates.roll_rate = roll_rate;
-  rates.z_rate = z_rate;
-  WheelsetVerticalLoads loads;
-  loads.F_z = curving_loads(ws.mass.m, tp.curvature, tp.cant_angle, v0, p.gravity).F_z;  // (11)
-  loads.F_zpl = state.Fzp_l;
-  loads.F_zpr = state.Fzp_r;
-  const contact::GeometryPoint geometry = state.geometry;
-  contact_forces(m, geometry, rates, loads, settings_, state);
+  in.loads.F_z = track_.wheelset_F_z[k];  // (11)
+  wheelset_contact(k, fe);
+}
+
+void VehicleSystem::wheelset_contact(int k, Eigen::VectorXd& fe) {
+  const WheelsetInput& in = contact_.inputs[k];
+  WheelsetState& state = contact_.wheelsets[k];
+  contact_forces(in.motion, contact_.geometry[k].point, in.rates, in.loads, settings_, state);
   const int base = k * kCoordinatesPerBody;
   fe(base + kX) += state.generalized[0];
   fe(base + kY) += state.generalized[1];
@@ -245,8 +310,7 @@ void VehicleSystem::force(double t, integrators::ConstVectorRef X, integrators::
                           integrators::VectorRef f) {
   prepare_track(t);
   Eigen::VectorXd& fe = work_.extended;
-  fe.setZero();
-  state_independent_loads(fe);
+  fe = track_.loads;
   for (int k = 0; k < kWheelsets; ++k) wheelset_loads(t, k, X, V, fe);
   for (int i = 0; i < kDof; ++i) f(i) = fe(dof_to_extended_[i]);
 }
@@ -255,7 +319,10 @@ void VehicleSystem::force_jacobians(double t, integrators::ConstVectorRef X,
                                     integrators::ConstVectorRef V, integrators::SparseMatrix& dfdX,
                                     integrators::SparseMatrix& dfdV) {
   // Only the wheelsets' parts of f depend on the state, each on its own and its bogie's DOF:
-  // forward differences of one wheelset's part at a time.
+  // forward differences of one wheelset's part at a time. Columns the contact law reads
+  // directly are differenced through the whole part; the others reach it only through the
+  // axle-box forces F_zp, which are linear in the state: ∂f/∂q = ∂f/∂F_zp · ∂F_zp/∂q, with
+  // ∂f/∂F_zp from one contact evaluation per axle box. Per wheelset: 1 + 6 + 2 evaluations.
   prepare_track(t);
   for (integrators::SparseMatrix* J : {&dfdX, &dfdV}) {
     for (int i = 0; i < J->nonZeros(); ++i) J->valuePtr()[i] = 0.0;
@@ -267,10 +334,13 @@ void VehicleSystem::force_jacobians(double t, integrators::ConstVectorRef X,
   for (int k = 0; k < kWheelsets; ++k) {
     base.setZero();
     wheelset_loads(t, k, work_.X, work_.V, base);
+    const WheelsetState base_state = contact_.wheelsets[k];
+    const WheelsetInput base_input = contact_.inputs[k];
+    const GeometryAtY base_geometry = contact_.geometry[k];
     for (int pass = 0; pass < 2; ++pass) {
       Eigen::VectorXd& Z = pass == 0 ? work_.X : work_.V;
       integrators::SparseMatrix& J = pass == 0 ? dfdX : dfdV;
-      for (int c : block_of_[k]) {
+      for (int c : direct_columns_[k][pass]) {
         const double z0 = Z(c);
         const double h = (pass == 0 ? 1e-7 : 1e-6) * std::max(1.0, std::abs(z0));
         Z(c) = z0 + h;
@@ -283,8 +353,34 @@ void VehicleSystem::force_jacobians(double t, integrators::ConstVectorRef X,
         }
       }
     }
-    pert.setZero();
-    wheelset_loads(t, k, work_.X, work_.V, pert);  // leave the contact state at (t, X, Ẋ)
+    contact_.geometry[k] = base_geometry;
+    // ∂(generalized contact forces)/∂F_zp of each axle box.
+    std::array<std::array<double, 4>, 2> dgen_dF{};
+    for (int side = 0; side < 2; ++side) {
+      if (axle_box_[k][side] < 0) continue;
+      contact_.inputs[k] = base_input;
+      double& F = side == 0 ? contact_.inputs[k].loads.F_zpl : contact_.inputs[k].loads.F_zpr;
+      const double h = 1e-6 * std::max(1.0, std::abs(F));
+      F += h;
+      pert.setZero();
+      wheelset_contact(k, pert);
+      for (int i = 0; i < 4; ++i) {
+        dgen_dF[side][i] = (contact_.wheelsets[k].generalized[i] - base_state.generalized[i]) / h;
+      }
+    }
+    for (int pass = 0; pass < 2; ++pass) {
+      integrators::SparseMatrix& J = pass == 0 ? dfdX : dfdV;
+      for (const VerticalForceColumn& column : vertical_columns_[k][pass]) {
+        for (integrators::SparseMatrix::InnerIterator it(J, column.dof); it; ++it) {
+          const int r = dof_to_extended_[it.row()];
+          if (r / kCoordinatesPerBody != k) continue;  // F_zp acts through the contact only
+          const int i = contact_row(r % kCoordinatesPerBody);
+          it.valueRef() += dgen_dF[0][i] * column.dF[0] + dgen_dF[1][i] * column.dF[1];
+        }
+      }
+    }
+    contact_.wheelsets[k] = base_state;  // leave the contact state at (t, X, Ẋ)
+    contact_.inputs[k] = base_input;
   }
 }
 
@@ -296,7 +392,7 @@ void VehicleSystem::channels(double t, integrators::ConstVectorRef X, integrator
   out[n++] = distance(t);
   for (int k = 0; k < kWheelsets; ++k) {
     const WheelsetState& st = contact_.wheelsets[k];
-    const TrackPoint& tp = work_.track[k].point;
+    const TrackPoint& tp = track_.track[k].point;
     out[n++] = X(bodies[k].dof[kY]);
     // Yaw to the local track: the chordal γ0 plus the DOF γ.
     out[n++] = bodies[k].chord_sign * model_.parameters().half_wheelbase * tp.curvature +
@@ -312,7 +408,7 @@ void VehicleSystem::channels(double t, integrators::ConstVectorRef X, integrator
     out[n++] = X(bodies[kWheelsets + j].dof[kY]);
     out[n++] = X(bodies[kWheelsets + j].dof[kYaw]);
   }
-  const TrackPoint& tc = work_.track[kBodies - 1].point;
+  const TrackPoint& tc = track_.track[kBodies - 1].point;
   out[n++] = tc.curvature;
   out[n++] = tc.cant;
 }

@@ -9,14 +9,21 @@
 //
 // Time: the car-body centre is at s = start_distance + v0·t; each body's frame is at its own s.
 // Holds a const VehicleModel& and its own workspace; force() allocates nothing.
+//
+// Cost: everything that depends on t only (the track under each body, the track input of the
+// elements, the curve loads (11)) is computed once per distinct t and kept; the contact table
+// at a wheelset's y is looked up once per distinct y. The primary elements' held share is
+// affine in the state and precomputed (primary_coupling.h).
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "model/channels.h"
 #include "model/contact_forces.h"
+#include "model/primary_coupling.h"
 #include "model/track_kinematics.h"
 #include "model/vehicle_model.h"
 #include "model/wheelset_state.h"
@@ -24,15 +31,37 @@
 namespace railsim::model {
 
 /// Per-run mutable data, split by concern.
+/// The inputs of one wheelset's contact forces at the current state.
+struct WheelsetInput {
+  WheelsetMotion motion;
+  ConstrainedRates rates;
+  WheelsetVerticalLoads loads;
+  double z = 0.0, roll = 0.0;  ///< held coordinates from the contact geometry [m, rad]
+};
+/// The contact table at one wheelset's last y, and the slopes of lift and roll there.
+struct GeometryAtY {
+  double y = std::numeric_limits<double>::quiet_NaN();  ///< [m]; NaN: nothing cached
+  contact::GeometryPoint point;
+  double lift_slope = 0.0, roll_slope = 0.0;  ///< d lift/dy [-], d roll/dy [rad/m]
+};
 struct ContactWorkspace {
   std::array<WheelsetState, kWheelsets> wheelsets;
+  std::array<WheelsetInput, kWheelsets> inputs;
+  std::array<GeometryAtY, kWheelsets> geometry;
+};
+/// What depends on t only, for the last t it was computed at.
+struct TrackWorkspace {
+  double t = std::numeric_limits<double>::quiet_NaN();  ///< [s]; NaN: nothing cached
+  std::array<FrameTrack, kBodies> track;                ///< track under each body
+  Eigen::VectorXd loads;  ///< t-only part of f on the 42 extended coordinates [N, N·m]
+  std::vector<double> primary_vertical;           ///< track terms of F_zp per primary coupling [N]
+  std::array<double, kWheelsets> wheelset_F_z{};  ///< each wheelset's weight with (11) [N]
 };
 struct ForceWorkspace {
   Eigen::VectorXd extended;  ///< force on the 42 extended coordinates [N, N·m]
   Eigen::VectorXd f_base_extended, f_pert_extended;  ///< one wheelset's part, for differences
-  Eigen::VectorXd f_base, f_pert;                    ///< finite-difference buffers (length 34)
+  Eigen::VectorXd f_base;                            ///< channels' force buffer (length 34)
   Eigen::VectorXd X, V;                              ///< perturbed state for the finite differences
-  std::array<FrameTrack, kBodies> track;             ///< track under each body
 };
 
 class VehicleSystem : public integrators::SecondOrderSystem, public ChannelSource {
@@ -67,26 +96,47 @@ class VehicleSystem : public integrators::SecondOrderSystem, public ChannelSourc
   const VehicleModel& model() const { return model_; }
 
  private:
+  /// Fills vertical_columns_[k] and direct_columns_[k] (constructor).
+  void vertical_force_columns(int k);
+  /// Fills track_ for t (nothing to do when t is the cached one).
   void prepare_track(double t);
   /// Track input (deflection and rate) of an element: relative frames and the chordal γ0.
   void element_track_input(const SuspensionElement& e, Eigen::Vector3d& d,
                            Eigen::Vector3d& d_rate) const;
-  /// The parts of f that depend on t only: track input of the bogie–body elements, (11).
-  void state_independent_loads(Eigen::VectorXd& fe) const;
+  /// The parts of f that depend on t only: track input of the bogie–body elements, (11)
+  /// (and the wheelsets' F_z of (11) into track_).
+  void state_independent_loads(Eigen::VectorXd& fe);
+  /// The contact table at y for wheelset k (cached per y). Throws when y leaves the table.
+  const GeometryAtY& geometry_at(double t, int k, double y);
   /// Wheelset k's part of f (its primary elements' held coordinates and F_zp, the contact),
   /// added to fe (extended coordinates). Throws when y leaves the contact table.
   void wheelset_loads(double t, int k, integrators::ConstVectorRef X, integrators::ConstVectorRef V,
                       Eigen::VectorXd& fe);
+  /// The contact part of wheelset k from contact_.inputs[k], added to fe.
+  void wheelset_contact(int k, Eigen::VectorXd& fe);
 
   const VehicleModel& model_;
   double start_distance_;
   ContactWorkspace contact_;
+  TrackWorkspace track_;
   ForceWorkspace work_;
   WheelsetContactSettings settings_;
   integrators::SparseMatrix pattern_;
   std::array<int, kDof> dof_to_extended_{};
-  std::array<std::vector<int>, kWheelsets> block_of_;    ///< DOF of wheelset k and its bogie
-  std::array<std::vector<int>, kWheelsets> primary_of_;  ///< element indices of wheelset k
+  std::vector<PrimaryCoupling> primary_;                 ///< all primary elements, in order
+  std::array<std::vector<int>, kWheelsets> primary_of_;  ///< indices into primary_ of wheelset k
+  /// The coupling that sets F_zp of each axle box (the last one on that side), −1 if none.
+  std::array<std::array<int, 2>, kWheelsets> axle_box_{};
+  /// A column of the Jacobian that reaches the contact only through F_zp: its DOF and
+  /// ∂F_zp/∂(X or Ẋ of the DOF) of the left and right axle box [N/m or N·s/m].
+  struct VerticalForceColumn {
+    int dof = 0;
+    std::array<double, 2> dF{};
+  };
+  /// Per wheelset, [0] for ∂f/∂X and [1] for ∂f/∂Ẋ: the columns differenced through the
+  /// whole wheelset part, and those obtained through F_zp.
+  std::array<std::array<std::vector<int>, 2>, kWheelsets> direct_columns_;
+  std::array<std::array<std::vector<VerticalForceColumn>, 2>, kWheelsets> vertical_columns_;
   std::vector<std::string> channel_names_;
 };
 
