@@ -119,6 +119,7 @@ TrackPoint Track::at(double s) const {
   p.d2cant = sign * dU * h.d2h / (L * L);
   p.cant_angle =
       std::asin(std::clamp(U_signed / rail_spacing_, -1.0, 1.0));  // (11): sin α_R = U/(2a)
+  p.cant_angle_slope = dU * h.dh / L / (rail_spacing_ * std::cos(p.cant_angle));
   return p;
 }
 

@@ -17,9 +17,9 @@ enum class TransitionShape { kClothoid, kBloss };
 /// curvature and cant to the next one's, over its length, with the given shape.
 struct TrackSegment {
   SegmentType type = SegmentType::kStraight;
-  double length = 0.0;     ///< [m]
-  double curvature = 0.0;  ///< arcs: 1/R [1/m], + right arc, − left arc
-  double cant = 0.0;       ///< arcs: cant of the outer rail U [m], ≥ 0
+  double length = 0.0;                              ///< [m]
+  double curvature = 0.0;                           ///< arcs: 1/R [1/m], + right arc, − left arc
+  double cant = 0.0;                                ///< arcs: cant of the outer rail U [m], ≥ 0
   TransitionShape shape = TransitionShape::kBloss;  ///< transitions only
 };
 
@@ -33,6 +33,8 @@ struct TrackPoint {
   /// Cant angle α_R [rad], sin α_R = U/(2a), carrying the sign of C (AUDIT (11)): positive
   /// when the track is canted toward a right arc's centre.
   double cant_angle = 0.0;
+  /// dα_R/ds = (dU_signed/ds) / (2a cos α_R) [rad/m] (one-sided at a segment's ends).
+  double cant_angle_slope = 0.0;
 };
 
 class Track {

@@ -15,10 +15,10 @@ void track_offset(const FrameTrack& body, const FrameTrack& element, double delt
                            dalpha_rate * y_P);
 }
 
-FrameTrack frame_track(const Track& track, double s, double h) {
+FrameTrack frame_track(const Track& track, double s) {
   FrameTrack f;
   f.point = track.at(s);
-  f.cant_angle_slope = (track.at(s + h).cant_angle - track.at(s - h).cant_angle) / (2.0 * h);
+  f.cant_angle_slope = f.point.cant_angle_slope;
   return f;
 }
 

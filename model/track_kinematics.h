@@ -28,7 +28,7 @@ struct FrameTrack {
 void track_offset(const FrameTrack& body, const FrameTrack& element, double delta, double y_P,
                   double z_P, double v0, Eigen::Vector3d& e, Eigen::Vector3d& e_rate);
 
-/// The track under a frame at s, with the cant slope from central differences (step h [m]).
-FrameTrack frame_track(const Track& track, double s, double h = 0.05);
+/// The track under a frame at s, with the cant slope dα_R/ds of Track::at (one look-up).
+FrameTrack frame_track(const Track& track, double s);
 
 }  // namespace railsim::model

@@ -5,7 +5,9 @@
 // definition of cant angle sin α_R = U/(2a) signed by the arc (AUDIT (11)); and geometry: the
 // heading change ∫C ds computed by composite Simpson quadrature here equals the analytic sum
 // C·L over arcs plus (C₀ + C₁)L/2 over transitions (the mean of either shape over [0, 1] is ½),
-// which for the bundled alternating arcs nets to zero.
+// which for the bundled alternating arcs nets to zero. The cant-angle slope dα_R/ds against
+// the closed form of d/ds asin(U(s)/2a) for the Bloss ramp, and against a central difference
+// of α_R itself (step 1 mm, error O(h²) ≈ 1e-13 rad/m).
 // Could fail if: a shape or its derivative scaling by 1/L, 1/L² is wrong, a transition does not
 // join its neighbours (a jump at a joint), the cant sign does not follow the arc, the segment
 // lookup picks the wrong segment, or the bundled track's lengths do not add up to 3000 m.
@@ -86,6 +88,26 @@ TEST(Track, CantAngleFollowsTheArcDirection) {
   // Beyond the ends: straight before, the last segment after.
   EXPECT_EQ(track.at(-5.0).curvature, 0.0);
   EXPECT_NEAR(track.at(400.0).curvature, -1.0 / kR, 1e-15);
+}
+
+TEST(Track, CantAngleSlopeIsTheDerivativeOfTheCantAngle) {
+  const Track track({{SegmentType::kArc, 100.0, 1.0 / kR, kCant, TransitionShape::kBloss},
+                     {SegmentType::kTransition, kL, 0.0, 0.0, TransitionShape::kBloss},
+                     {SegmentType::kArc, 100.0, -1.0 / kR, kCant, TransitionShape::kBloss}},
+                    k2a);
+  EXPECT_EQ(track.at(50.0).cant_angle_slope, 0.0);  // constant cant
+  for (double xi : {0.05, 0.3, 0.5, 0.7, 0.95}) {
+    const double s = 100.0 + xi * kL;
+    // Signed cant ramps from +U to −U: U(ξ) = U(1 − 2h(ξ)), dU/ds = −2U·6ξ(1 − ξ)/L.
+    const double h = xi * xi * (3.0 - 2.0 * xi);
+    const double U = kCant * (1.0 - 2.0 * h), dU = -2.0 * kCant * 6.0 * xi * (1.0 - xi) / kL;
+    const double closed = dU / k2a / std::sqrt(1.0 - (U / k2a) * (U / k2a));
+    const double step = 1e-3;
+    const double central =
+        (track.at(s + step).cant_angle - track.at(s - step).cant_angle) / (2.0 * step);
+    EXPECT_NEAR(track.at(s).cant_angle_slope, closed, 1e-14) << xi;
+    EXPECT_NEAR(track.at(s).cant_angle_slope, central, 1e-10) << xi;
+  }
 }
 
 railsim::solver::TrackSettings bundled_track() {
