@@ -1,5 +1,6 @@
 #include "solver/results_writer.h"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -9,7 +10,15 @@
 namespace railsim::solver {
 namespace {
 
-constexpr long kFlushRows = 500;  ///< rows between flushes of the CSV file
+constexpr long kFlushRows = 500;          ///< rows between flushes of the CSV file
+constexpr std::size_t kNumberChars = 32;  ///< room for one number and its comma
+constexpr std::size_t kFileBuffer = 1 << 16;
+
+// Shortest text that reads back as the same double (std::to_chars), after a comma.
+char* put_value(char* p, char* end, double v) {
+  *p++ = ',';
+  return std::to_chars(p, end, v).ptr;
+}
 
 }  // namespace
 
@@ -17,6 +26,7 @@ ResultsWriter::ResultsWriter(const std::string& dir, const std::vector<std::stri
     : path_(dir + "/timeseries.csv"), names_(names), extrema_(names.size()) {
   file_ = std::fopen(path_.c_str(), "w");
   if (file_ == nullptr) throw std::runtime_error(path_ + ": cannot create the file");
+  std::setvbuf(file_, nullptr, _IOFBF, kFileBuffer);
   std::fputs("t", file_);
   for (std::size_t i = 0; i < names_.size(); ++i) {
     std::fprintf(file_, ",%s", names_[i].c_str());
@@ -35,7 +45,7 @@ ResultsWriter::ResultsWriter(const std::string& dir, const std::vector<std::stri
     }
     if (w.q >= 0) wheels_.push_back(w);
   }
-  line_.resize(32 * (names_.size() + 1));
+  line_.resize(kNumberChars * (names_.size() + 1) + 1);
 }
 
 ResultsWriter::~ResultsWriter() { close(); }
@@ -47,13 +57,13 @@ void ResultsWriter::close() {
 
 void ResultsWriter::write(double t, const std::vector<double>& values) {
   if (file_ == nullptr) return;
-  std::size_t used = static_cast<std::size_t>(std::snprintf(line_.data(), 32, "%.9g", t));
-  for (double v : values) {
-    used += static_cast<std::size_t>(
-        std::snprintf(line_.data() + used, line_.size() - used, ",%.9g", v));
-  }
-  line_[used++] = '\n';
-  std::fwrite(line_.data(), 1, used, file_);
+  // t as "%.9g" (the output times k·Δt_out, kept readable); the channels round-trip.
+  char* const begin = line_.data();
+  char* const end = begin + line_.size();
+  char* p = std::to_chars(begin, end, t, std::chars_format::general, 9).ptr;
+  for (double v : values) p = put_value(p, end, v);
+  *p++ = '\n';
+  std::fwrite(begin, 1, static_cast<std::size_t>(p - begin), file_);
   const double s = s_channel_ >= 0 ? values[s_channel_] : 0.0;
   for (std::size_t i = 0; i < values.size(); ++i) {
     Extremum& e = extrema_[i];

@@ -1,7 +1,8 @@
 // Results of a run on disk: DIR/timeseries.csv (column "t", then the channels, one row per
 // output sample, written as the run goes and flushed regularly, so a failed run keeps what it
-// computed) and DIR/summary.json (what ran, what it cost, the extrema of every channel, the
-// largest Y/Q of every wheel, and whether the run is complete).
+// computed; t as "%.9g", the channels in the shortest text that reads back as the same double) and
+// DIR/summary.json (what ran, what it cost, the extrema of every channel, the largest Y/Q of every
+// wheel, and whether the run is complete).
 #pragma once
 
 #include <cstdio>
