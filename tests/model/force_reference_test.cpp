@@ -10,8 +10,9 @@
 // - Caches: force() at the same t for two states, or at the same y with different rates,
 //   must give bit for bit what a fresh system gives for the second call alone. Fails if
 //   anything state-dependent is kept across calls.
-// - No heap allocation in force(), force_jacobians() or channels(): global operator new is
-//   counted while they run (after one warm-up call each).
+// - No heap allocation in force(), force_jacobians() or channels(): global operator new and
+//   malloc (which Eigen's dynamic matrices use) are counted while they run (after one warm-up
+//   call each); the counter is first checked to see an Eigen temporary and a std::string.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -36,6 +37,13 @@ void* operator new(std::size_t size) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+// glibc: malloc counted, served by the library's own allocator (free stays the library's).
+extern "C" void* __libc_malloc(std::size_t size) noexcept;
+extern "C" void* malloc(std::size_t size) noexcept {
+  if (g_counting) ++g_allocations;
+  return __libc_malloc(size);
+}
 
 namespace railsim::model {
 namespace {
@@ -136,6 +144,14 @@ TEST(ForceReference, CachesKeepNoStateDependence) {
 }
 
 TEST(ForceReference, NoHeapAllocationPerEvaluation) {
+  {  // the counter sees both routes
+    g_allocations = 0;
+    g_counting = true;
+    const Eigen::VectorXd v = Eigen::VectorXd::Constant(100, 1.0);
+    const std::string s(100, 'x');
+    g_counting = false;
+    ASSERT_GE(g_allocations.load(), 2) << v.sum() << s;
+  }
   for (const char* creep : {"linear", "fastsim"}) {
     nlohmann::json j = testing::paper_vehicle_json();
     j["contact"]["creep_model"] = creep;
@@ -148,10 +164,11 @@ TEST(ForceReference, NoHeapAllocationPerEvaluation) {
     system.force(0.1, X, V, f);  // warm-up: one-time tables
     system.force_jacobians(0.1, X, V, dX, dV);
     system.channels(0.1, X, V, out);
+    const Eigen::VectorXd X2 = 1.01 * X;
     g_allocations = 0;
     g_counting = true;
     system.force(0.2, X, V, f);
-    system.force(0.2, 1.01 * X, V, f);
+    system.force(0.2, X2, V, f);
     system.force_jacobians(0.3, X, V, dX, dV);
     system.channels(0.4, X, V, out);
     g_counting = false;
