@@ -1,28 +1,97 @@
 #include "contact/contact_geometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "contact/contact_search.h"
+#include "contact/node_slopes.h"
 
 namespace railsim::contact {
 namespace {
 
-WheelContact blend(const WheelContact& a, const WheelContact& b, double t) {
-  const auto mix = [t](double p, double q) { return p + t * (q - p); };
-  WheelContact c;
-  c.rolling_radius = mix(a.rolling_radius, b.rolling_radius);
-  c.contact_angle = mix(a.contact_angle, b.contact_angle);
-  c.wheel_lateral = mix(a.wheel_lateral, b.wheel_lateral);
-  c.rail_lateral = mix(a.rail_lateral, b.rail_lateral);
-  c.wheel_transverse_curvature = mix(a.wheel_transverse_curvature, b.wheel_transverse_curvature);
-  c.rail_transverse_curvature = mix(a.rail_transverse_curvature, b.rail_transverse_curvature);
-  c.contact_angle_track = mix(a.contact_angle_track, b.contact_angle_track);
-  c.wheel_profile_lateral = mix(a.wheel_profile_lateral, b.wheel_profile_lateral);
-  c.rail_profile_lateral = mix(a.rail_profile_lateral, b.rail_profile_lateral);
-  c.longitudinal = mix(a.longitudinal, b.longitudinal);
-  return c;
+constexpr double WheelContact::*kWheelFields[] = {&WheelContact::rolling_radius,
+                                                  &WheelContact::contact_angle,
+                                                  &WheelContact::wheel_lateral,
+                                                  &WheelContact::rail_lateral,
+                                                  &WheelContact::wheel_transverse_curvature,
+                                                  &WheelContact::rail_transverse_curvature,
+                                                  &WheelContact::contact_angle_track,
+                                                  &WheelContact::wheel_profile_lateral,
+                                                  &WheelContact::rail_profile_lateral,
+                                                  &WheelContact::longitudinal};
+constexpr std::size_t kWheelCount = std::size(kWheelFields);
+static_assert(sizeof(WheelContact) == kWheelCount * sizeof(double),
+              "every WheelContact field must be listed in kWheelFields");
+static_assert(ContactGeometryTable::kFields == 2 + 2 * kWheelCount);
+
+// A contact point moving by more than kJumpFactor times as far as in both neighbouring
+// intervals, and by more than kJumpFloor grid steps, has jumped (two-point contact). On the
+// bundled profiles the jumps move it 5–11 mm in one 0.1 mm step against at most 0.8 mm in the
+// intervals beside them; a smooth stretch gives ratios near 1.
+constexpr double kJumpFactor = 3.0;
+constexpr double kJumpFloor = 1.0;
+constexpr double kKinkFloor = 0.1;
+
+void pack(const GeometryPoint& p, double* f) {
+  f[0] = p.roll;
+  f[1] = p.lift;
+  for (std::size_t j = 0; j < kWheelCount; ++j) {
+    f[2 + j] = p.left.*kWheelFields[j];
+    f[2 + kWheelCount + j] = p.right.*kWheelFields[j];
+  }
+}
+
+void unpack(const double* f, GeometryPoint& p) {
+  p.roll = f[0];
+  p.lift = f[1];
+  for (std::size_t j = 0; j < kWheelCount; ++j) {
+    p.left.*kWheelFields[j] = f[2 + j];
+    p.right.*kWheelFields[j] = f[2 + kWheelCount + j];
+  }
+}
+
+// Marks interval i when either wheel's contact point (wheel_profile_lateral) jumps across it.
+std::vector<char> jump_intervals(const std::vector<GeometryPoint>& pts, double dy) {
+  const std::size_t n = pts.size();
+  std::vector<char> jump(n - 1, 0);
+  for (auto side : {&GeometryPoint::left, &GeometryPoint::right}) {
+    const auto moved = [&](std::size_t i) {
+      return std::abs((pts[i + 1].*side).wheel_profile_lateral -
+                      (pts[i].*side).wheel_profile_lateral);
+    };
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const double d = moved(i);
+      const double beside = std::max(i > 0 ? moved(i - 1) : 0.0, i + 2 < n ? moved(i + 1) : 0.0);
+      if (d > kJumpFactor * beside && d > kJumpFloor * dy) jump[i] = 1;
+    }
+  }
+  return jump;
+}
+
+// Marks node i when either wheel's contact point changes speed abruptly there (a kink of the
+// geometry, e.g. where a flange contact passes from the flange root to the flank): its second
+// difference exceeds kJumpFactor times those at both neighbouring nodes, and kKinkFloor grid
+// steps. Second differences touching a jump interval are left out.
+std::vector<char> kink_nodes(const std::vector<GeometryPoint>& pts, const std::vector<char>& jump,
+                             double dy) {
+  const std::size_t n = pts.size();
+  std::vector<char> kink(n, 0);
+  if (n < 3) return kink;
+  for (auto side : {&GeometryPoint::left, &GeometryPoint::right}) {
+    const auto u = [&](std::size_t i) { return (pts[i].*side).wheel_profile_lateral; };
+    const auto second = [&](std::size_t i) {  // at node i; 0 where undefined
+      if (i == 0 || i + 1 >= n || jump[i - 1] || jump[i]) return 0.0;
+      return std::abs(u(i + 1) - 2.0 * u(i) + u(i - 1));
+    };
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const double s = second(i);
+      const double beside = std::max(second(i - 1), second(i + 1));
+      if (s > kJumpFactor * beside && s > kKinkFloor * dy) kink[i] = 1;
+    }
+  }
+  return kink;
 }
 
 }  // namespace
@@ -36,43 +105,120 @@ ContactGeometryTable ContactGeometryTable::build(const Profile& wheel, const Pro
   }
   const WheelsetContactSearch search(wheel, rail, geometry);
   const auto half = static_cast<long>(std::ceil(y_max / dy - 1e-9));
-  ContactGeometryTable table;
-  table.y0_ = -static_cast<double>(half) * dy;
-  table.inverse_dy_ = 1.0 / dy;
-  table.y_.resize(static_cast<std::size_t>(2 * half + 1));
-  table.points_.resize(table.y_.size());
-  // March outward from the centre so each roll iteration starts from its neighbour's roll.
+  std::vector<GeometryPoint> points(static_cast<std::size_t>(2 * half + 1));
+  // March outward from the centre so each solve starts from its neighbour's roll and minima.
   for (int direction : {1, -1}) {
     double roll = 0.0;
+    WheelsetContactSearch::Warm warm;
     for (long k = 0; k <= half; ++k) {
       const long index = half + direction * k;
       const double y = static_cast<double>(index - half) * dy;
-      const GeometryPoint p = search.solve(y, 0.0, roll);
+      const GeometryPoint p = search.solve(y, 0.0, roll, &warm);
       roll = p.roll;
-      table.y_[static_cast<std::size_t>(index)] = y;
-      table.points_[static_cast<std::size_t>(index)] = p;
+      points[static_cast<std::size_t>(index)] = p;
     }
   }
+  return from_points(std::move(points));
+}
+
+ContactGeometryTable ContactGeometryTable::from_points(std::vector<GeometryPoint> points) {
+  const std::size_t n = points.size();
+  if (n < 2) throw std::invalid_argument("contact geometry: a table needs at least two points");
+  const double y0 = points.front().y;
+  const double dy = (points.back().y - y0) / static_cast<double>(n - 1);
+  if (!(dy > 0.0)) throw std::invalid_argument("contact geometry: y must ascend");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::abs(points[i].y - (y0 + dy * static_cast<double>(i))) > 1e-6 * dy) {
+      throw std::invalid_argument("contact geometry: point " + std::to_string(i) +
+                                  " is off the uniform grid of step " + std::to_string(dy) + " m");
+    }
+  }
+  ContactGeometryTable table;
+  table.y0_ = y0;
+  table.dy_ = dy;
+  table.inverse_dy_ = 1.0 / dy;
+  table.y_.resize(n);
+  table.value_.resize(n * kFields);
+  for (std::size_t i = 0; i < n; ++i) {
+    table.y_[i] = points[i].y;
+    pack(points[i], &table.value_[i * kFields]);
+  }
+  table.jump_ = jump_intervals(points, dy);
+  const std::vector<char> kink = kink_nodes(points, table.jump_, dy);
+  // Slopes within each smooth stretch: nodes first..last with no jump interval between them and
+  // no kink inside; interval i takes its end slopes from the stretch that holds it.
+  table.start_slope_.assign((n - 1) * kFields, 0.0);
+  table.end_slope_.assign((n - 1) * kFields, 0.0);
+  std::vector<double> slope(n * kFields);
+  for (std::size_t first = 0; first + 1 < n;) {
+    if (table.jump_[first]) {
+      ++first;
+      continue;
+    }
+    std::size_t last = first + 1;
+    while (last + 1 < n && !table.jump_[last] && !kink[last]) ++last;
+    for (std::size_t j = 0; j < kFields; ++j) {
+      node_slopes(&table.value_[first * kFields + j], kFields, last - first + 1, dy,
+                  &slope[first * kFields + j]);
+    }
+    for (std::size_t i = first; i < last; ++i) {
+      std::copy_n(&slope[i * kFields], kFields, &table.start_slope_[i * kFields]);
+      std::copy_n(&slope[(i + 1) * kFields], kFields, &table.end_slope_[i * kFields]);
+    }
+    first = last;
+  }
+  table.points_ = std::move(points);
   return table;
 }
 
-GeometryPoint ContactGeometryTable::at(double y) const {
+GeometryPoint ContactGeometryTable::at(double y) const { return interpolate(y, nullptr); }
+
+GeometryPoint ContactGeometryTable::at(double y, GeometryPoint& slope) const {
+  return interpolate(y, &slope);
+}
+
+GeometryPoint ContactGeometryTable::interpolate(double y, GeometryPoint* slope) const {
   if (!contains(y)) {
     throw std::out_of_range("contact geometry: lateral shift " + std::to_string(y) +
                             " m outside the table");
   }
   const double p = (y - y0_) * inverse_dy_;
   auto i = static_cast<std::size_t>(p);
-  if (i + 1 >= points_.size()) i = points_.size() - 2;
-  const double t = p - static_cast<double>(i);
-  const GeometryPoint& a = points_[i];
-  const GeometryPoint& b = points_[i + 1];
+  if (i + 1 >= y_.size()) i = y_.size() - 2;
+  const double t = p - static_cast<double>(i), t2 = t * t, t3 = t2 * t;
+  // Weights of f_i, f_i+1, f'_i, f'_i+1: cubic Hermite, or the chord across a jump.
+  double w0, w1, ws0, ws1;
+  if (jump_[i]) {
+    w0 = 1.0 - t, w1 = t, ws0 = ws1 = 0.0;
+  } else {
+    w0 = 2.0 * t3 - 3.0 * t2 + 1.0, w1 = 1.0 - w0;
+    ws0 = (t3 - 2.0 * t2 + t) * dy_, ws1 = (t3 - t2) * dy_;
+  }
+  const double* a = &value_[i * kFields];
+  const double* b = a + kFields;
+  const double* sa = &start_slope_[i * kFields];
+  const double* sb = &end_slope_[i * kFields];
+  double f[kFields];
+  for (std::size_t j = 0; j < kFields; ++j) {
+    f[j] = w0 * a[j] + w1 * b[j] + ws0 * sa[j] + ws1 * sb[j];
+  }
   GeometryPoint g;
   g.y = y;
-  g.roll = a.roll + t * (b.roll - a.roll);
-  g.lift = a.lift + t * (b.lift - a.lift);
-  g.left = blend(a.left, b.left, t);
-  g.right = blend(a.right, b.right, t);
+  unpack(f, g);
+  if (slope != nullptr) {
+    double d0, ds0, ds1;  // d/dy of the weights (d/dy w1 = −d0)
+    if (jump_[i]) {
+      d0 = -inverse_dy_, ds0 = ds1 = 0.0;
+    } else {
+      d0 = (6.0 * t2 - 6.0 * t) * inverse_dy_;
+      ds0 = 3.0 * t2 - 4.0 * t + 1.0, ds1 = 3.0 * t2 - 2.0 * t;
+    }
+    for (std::size_t j = 0; j < kFields; ++j) {
+      f[j] = d0 * (a[j] - b[j]) + ds0 * sa[j] + ds1 * sb[j];
+    }
+    unpack(f, *slope);
+    slope->y = 1.0;
+  }
   return g;
 }
 

@@ -2,8 +2,8 @@
 // the wheelset's lateral shift y (positive to the right, the paper's frame): the contact points,
 // rolling radii, contact angles, wheelset roll and lift, and the curvatures for Hertz.
 //
-// The table is computed once per profile pair and then interpolated (at() costs well under a
-// microsecond and does not allocate).
+// The table is computed once per profile pair and then interpolated, C1 in y except across the
+// jumps into two-point contact (at() costs well under a microsecond and does not allocate).
 #pragma once
 
 #include <cmath>
@@ -67,19 +67,41 @@ class ContactGeometryTable {
   static ContactGeometryTable build(const Profile& wheel, const Profile& rail,
                                     const WheelsetTrackGeometry& geometry, double y_max = 0.012,
                                     double dy = 0.0001);
+  /// A table from points already computed on a uniform grid of shifts (ascending y, at least
+  /// two points); throws std::invalid_argument otherwise.
+  static ContactGeometryTable from_points(std::vector<GeometryPoint> points);
 
-  /// Interpolated linearly in y on the fixed grid (index by arithmetic, no search, no
-  /// allocation); the jump into flange contact is smeared over one grid interval. A shift outside
-  /// the table is the caller's error (check contains(y)); at() then throws std::out_of_range rather
-  /// than extrapolate.
+  /// Interpolated in y on the fixed grid (index by arithmetic, no search, no allocation): a
+  /// cubic Hermite interpolation, C1 in y, with node slopes from fourth-order differences of the
+  /// table within each stretch of smooth contact; across a grid interval where a wheel's contact
+  /// point jumps (two-point contact, see jump_interval()) linearly, so the jump stays inside that
+  /// interval and between its end values. Where a contact point changes speed abruptly at a
+  /// node (a kink of the geometry) the stretches on either side get their own slopes there. A shift
+  /// outside the table is the caller's error (check contains(y)); at() then throws
+  /// std::out_of_range rather than extrapolate.
   GeometryPoint at(double y) const;
+  /// The same, also returning d/dy of every quantity in `slope` [per m] (slope.y = 1).
+  GeometryPoint at(double y, GeometryPoint& slope) const;
   bool contains(double y) const { return y >= y_.front() && y <= y_.back(); }
   const std::vector<GeometryPoint>& points() const { return points_; }
+  double step() const { return dy_; }  ///< grid step [m]
+  /// Whether grid interval i, [y_i, y_i+1], holds a jump of a wheel's contact point.
+  bool jump_interval(std::size_t i) const { return jump_[i] != 0; }
+
+  /// The quantities interpolated: roll, lift and both wheels' contacts.
+  static constexpr std::size_t kFields = 2 + 2 * 10;
 
  private:
+  GeometryPoint interpolate(double y, GeometryPoint* slope) const;
+
   std::vector<double> y_;
   std::vector<GeometryPoint> points_;
-  double y0_ = 0.0, inverse_dy_ = 0.0;
+  std::vector<double> value_;  // kFields per node
+  // d/dy at the start and the end of each interval, kFields each: equal at a node inside a
+  // smooth stretch, different at a kink.
+  std::vector<double> start_slope_, end_slope_;
+  std::vector<char> jump_;  // per interval
+  double y0_ = 0.0, dy_ = 0.0, inverse_dy_ = 0.0;
 };
 
 }  // namespace railsim::contact

@@ -89,8 +89,11 @@ TEST(ContactGeometry, FlangeContactJumpBetween4And8mm) {
 TEST(ContactGeometry, InterpolatesBetweenGridPoints) {
   const ContactGeometryTable& table = s1002_table();
   const GeometryPoint a = table.at(0.0021), b = table.at(0.0022), m = table.at(0.00215);
+  // Cubic between the nodes: the midpoint leaves the chord by about h² r''/8, with r'' of order
+  // 30 1/m on the tread here (the chord slope changes by 3e-7 m per 0.1 mm step): 4e-8 m.
   EXPECT_NEAR(m.right.rolling_radius, 0.5 * (a.right.rolling_radius + b.right.rolling_radius),
-              1e-12);
+              2e-7);
+  EXPECT_DOUBLE_EQ(a.right.rolling_radius, table.points()[141].right.rolling_radius);
   EXPECT_NEAR(m.y, 0.00215, 1e-15);
   EXPECT_THROW(table.at(0.0121), std::out_of_range);
   EXPECT_TRUE(table.contains(-0.012));
