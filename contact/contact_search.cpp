@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "contact/spline.h"
+
 namespace railsim::contact {
 namespace {
 
@@ -36,6 +38,46 @@ double golden_minimum(F f, double a, double b, double tol) {
   return 0.5 * (a + b);
 }
 
+// Height and slope of a profile at ascending lateral positions, from the chord-length splines
+// Profile builds (profile.h) with its Newton inversion of y(s), the interval carried from one
+// position to the next: one inversion per position instead of one per height() and slope().
+class AscendingProfile {
+ public:
+  explicit AscendingProfile(const Profile& profile) {
+    const std::vector<double>& y = profile.lateral_points();
+    const std::vector<double>& z = profile.vertical_points();
+    std::vector<double> s(y.size(), 0.0);
+    for (std::size_t i = 1; i < s.size(); ++i) {
+      s[i] = s[i - 1] + std::hypot(y[i] - y[i - 1], z[i] - z[i - 1]);
+    }
+    y_ = CubicSpline(s, y);
+    z_ = CubicSpline(std::move(s), z);
+  }
+  void at(double x, double& height, double& slope) {
+    const std::vector<double>& ys = y_.values();
+    const std::vector<double>& ss = y_.knots();
+    while (i_ + 2 < ys.size() && ys[i_ + 1] <= x) ++i_;
+    double lo = ss[i_], hi = ss[i_ + 1];
+    double s = lo + (hi - lo) * (x - ys[i_]) / (ys[i_ + 1] - ys[i_]);
+    for (int iter = 0; iter < 50; ++iter) {  // safeguarded Newton on y(s) = x
+      const double r = y_.value(s, i_) - x;
+      (r > 0.0 ? hi : lo) = s;
+      const double d = y_.first(s, i_);
+      double next = d > 0.0 ? s - r / d : 0.5 * (lo + hi);
+      if (next <= lo || next >= hi) next = 0.5 * (lo + hi);
+      const bool done = std::abs(next - s) < 1e-15;
+      s = next;
+      if (done) break;
+    }
+    height = z_.value(s, i_);
+    slope = z_.first(s, i_) / y_.first(s, i_);
+  }
+
+ private:
+  CubicSpline y_, z_;
+  std::size_t i_ = 0;
+};
+
 }  // namespace
 
 HermiteGrid::HermiteGrid(const Profile& profile, double step) {
@@ -48,10 +90,9 @@ HermiteGrid::HermiteGrid(const Profile& profile, double step) {
   last_ = n - 2;
   f_.resize(n);
   df_.resize(n);
+  AscendingProfile curve(profile);
   for (std::size_t i = 0; i < n; ++i) {
-    const double x = std::min(x0_ + h_ * static_cast<double>(i), x_end_);
-    f_[i] = profile.height(x);
-    df_[i] = profile.slope(x);
+    curve.at(std::min(x0_ + h_ * static_cast<double>(i), x_end_), f_[i], df_[i]);
   }
 }
 
@@ -149,6 +190,17 @@ double WheelsetContactSearch::gap_at(const Pose& p, double u, double r, double& 
   return gap;
 }
 
+// gap_at() at a scan sample without yaw (θ = 0), written out for the scans' inner loop.
+double WheelsetContactSearch::unyawed_gap_at(const Pose& p, long sample) const {
+  const auto k = static_cast<std::size_t>(sample);
+  const double eta = p.sign * (wheel_offset_ - scan_u_[k]), r = scan_r_[k];
+  const double y1 = eta * p.cr - r * p.sr;
+  const double z1 = eta * p.sr + r * p.cr;
+  const double v = p.sign * (p.y + y1) - rail_offset_;
+  if (!rail_grid_.inside(v)) return kInf;
+  return rail_grid_.value(v) - z1;
+}
+
 double WheelsetContactSearch::gap_at(const Pose& p, long sample, double& theta) const {
   const auto k = static_cast<std::size_t>(sample);
   return gap_at(p, scan_u_[k], scan_r_[k], theta);
@@ -162,7 +214,7 @@ bool WheelsetContactSearch::scan(const Pose& p, long first, long last, Least bes
   best_sample[0] = best_sample[1] = -1;
   double prev2 = kInf, prev = kInf, theta = 0.0;
   for (long k = first; k <= last; ++k) {
-    const double g = gap_at(p, k, theta);
+    const double g = p.yawed ? gap_at(p, k, theta) : unyawed_gap_at(p, k);
     if (!std::isfinite(g)) theta = 0.0;
     if (prev <= prev2 && prev <= g && std::isfinite(prev)) {
       const Least m{prev, scan_u_[static_cast<std::size_t>(k)] - scan_step_, 0.0};

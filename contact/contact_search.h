@@ -100,6 +100,7 @@ class WheelsetContactSearch {
   Least refine(const Pose& p, const Least& candidate) const;
   double gap_slope(const Pose& p, double u) const;
   double gap_at(const Pose& p, long sample, double& theta) const;
+  double unyawed_gap_at(const Pose& p, long sample) const;
   double gap_at(const Pose& p, double u, double r, double& theta) const;
   double vertical_position(double y, double roll, double yaw, Least& left, Least& right,
                            Warm& minima, bool track) const;

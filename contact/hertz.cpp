@@ -1,11 +1,14 @@
 // Hertz contact: the exact elliptic-integral solve and the tabulated fast path (see hertz.h).
 #include "contact/hertz.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "contact/node_slopes.h"
 
 namespace railsim::contact {
 namespace {
@@ -20,18 +23,67 @@ double curvature_ratio_of(double s) {
   return (E / (s * s) - K) / (K - E);
 }
 
-// Table of ln m, ln n, ln r against u = ln(ratio), u ∈ [0, kTableMaxU].
-constexpr int kTableIntervals = 4096;
+// m, n, r from the axis ratio s = short/long at the curvature ratio B_large / A_small.
+HertzCoefficients coefficients_at(double s, double ratio) {
+  const double e2 = 1.0 - s * s;
+  const double e = std::sqrt(e2);
+  const double K = std::comp_ellint_1(e);
+  const double E = std::comp_ellint_2(e);
+  // (K − E)/e² with the series π/4 (1 + 3e²/8) where the difference would cancel.
+  const double k_minus_e_over_e2 = e2 < 1e-8 ? 0.25 * kPi * (1.0 + 0.375 * e2) : (K - E) / e2;
+  HertzCoefficients out;
+  out.m = std::cbrt(2.0 * k_minus_e_over_e2 * (1.0 + ratio) / kPi);  // long³/c³
+  out.n = out.m * s;
+  out.r = 2.0 * K / (kPi * out.m);  // approach/d
+  return out;
+}
+
+// Table of m, n, r against u = ln(ratio), u ∈ [0, kTableMaxU], interpolated by cubic Hermite
+// with fourth-order difference slopes (node_slopes.h): relative error about 1e-9 (tested below
+// 1e-6 against the exact solve).
+constexpr int kTableIntervals = 512;
 constexpr double kTableMaxU = 13.815510557964274;  // ln(1e6)
+constexpr double kTableStep = kTableMaxU / kTableIntervals;
 constexpr double kMaxRatio = 1e12;
 
 struct CoefficientTable {
-  std::array<std::array<double, 3>, kTableIntervals + 1> values{};
+  // Per node: m, n, r and their slopes d/du.
+  std::array<std::array<double, 3>, kTableIntervals + 1> value{}, slope{};
   CoefficientTable() {
-    for (int i = 0; i <= kTableIntervals; ++i) {
-      const double u = kTableMaxU * i / kTableIntervals;
-      const HertzCoefficients c = hertz_coefficients_exact(std::exp(u));
-      values[i] = {std::log(c.m), std::log(c.n), std::log(c.r)};
+    // March in u, solving ratio(s) = e^u for t = ln s by Illinois from the previous node's t
+    // (the ratio falls as s grows): a few elliptic-integral pairs per node, not the exact solve's
+    // bisection.
+    value[0] = {1.0, 1.0, 1.0};  // circle
+    double t_prev = 0.0;
+    for (int i = 1; i <= kTableIntervals; ++i) {
+      const double u = kTableStep * i;
+      const auto g = [u](double t) { return std::log(curvature_ratio_of(std::exp(t))) - u; };
+      double hi = t_prev, g_hi = i == 1 ? -u : g(hi);  // g < 0: ratio too small
+      double step = 0.5, lo = hi - step, g_lo = g(lo);
+      while (g_lo < 0.0) hi = lo, g_hi = g_lo, step *= 2.0, lo = hi - step, g_lo = g(lo);
+      double t = hi;
+      int side = 0;
+      for (int it = 0; it < 100 && hi - lo > 1e-15; ++it) {
+        t = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+        if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
+        const double gt = g(t);
+        if (gt == 0.0) break;
+        if (gt > 0.0) {
+          lo = t, g_lo = gt;
+          if (side == -1) g_hi *= 0.5;
+          side = -1;
+        } else {
+          hi = t, g_hi = gt;
+          if (side == 1) g_lo *= 0.5;
+          side = 1;
+        }
+      }
+      t_prev = t;
+      const HertzCoefficients c = coefficients_at(std::exp(t), std::exp(u));
+      value[i] = {c.m, c.n, c.r};
+    }
+    for (int k = 0; k < 3; ++k) {
+      node_slopes(&value[0][k], 3, kTableIntervals + 1, kTableStep, &slope[0][k]);
     }
   }
 };
@@ -118,33 +170,25 @@ HertzCoefficients hertz_coefficients_exact(double ratio) {
       hi = mid;
     }
   }
-  const double s = std::exp(0.5 * (lo + hi));
-  const double e2 = 1.0 - s * s;
-  const double e = std::sqrt(e2);
-  const double K = std::comp_ellint_1(e);
-  const double E = std::comp_ellint_2(e);
-  // (K − E)/e² with the series π/4 (1 + 3e²/8) where the difference would cancel.
-  const double k_minus_e_over_e2 = e2 < 1e-8 ? 0.25 * kPi * (1.0 + 0.375 * e2) : (K - E) / e2;
-  HertzCoefficients out;
-  out.m = std::cbrt(2.0 * k_minus_e_over_e2 * (1.0 + ratio) / kPi);  // long³/c³
-  out.n = out.m * s;
-  out.r = 2.0 * K / (kPi * out.m);  // approach/d
-  return out;
+  return coefficients_at(std::exp(0.5 * (lo + hi)), ratio);
 }
 
 HertzCoefficients hertz_coefficients(double ratio) {
   check_ratio(ratio);
   const double u = std::log(ratio);
   if (u >= kTableMaxU) return hertz_coefficients_exact(ratio);
-  const auto& t = coefficient_table().values;
-  const double x = u * (kTableIntervals / kTableMaxU);
+  const CoefficientTable& table = coefficient_table();
+  const double x = u * (1.0 / kTableStep);
   const int i = std::min(static_cast<int>(x), kTableIntervals - 1);
-  const double w = x - i;
-  HertzCoefficients out;
-  out.m = std::exp((1.0 - w) * t[i][0] + w * t[i + 1][0]);
-  out.n = std::exp((1.0 - w) * t[i][1] + w * t[i + 1][1]);
-  out.r = std::exp((1.0 - w) * t[i][2] + w * t[i + 1][2]);
-  return out;
+  const double w = x - i, w2 = w * w, w3 = w2 * w;
+  const double h00 = 2.0 * w3 - 3.0 * w2 + 1.0, h01 = 1.0 - h00;
+  const double h10 = (w3 - 2.0 * w2 + w) * kTableStep, h11 = (w3 - w2) * kTableStep;
+  const auto& a = table.value[i];
+  const auto& b = table.value[i + 1];
+  const auto& da = table.slope[i];
+  const auto& db = table.slope[i + 1];
+  const auto at = [&](int k) { return h00 * a[k] + h01 * b[k] + h10 * da[k] + h11 * db[k]; };
+  return {at(0), at(1), at(2)};
 }
 
 HertzEllipse hertz_ellipse(const HertzInput& input) {

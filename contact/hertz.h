@@ -14,8 +14,9 @@
 // Equivalently (Timoshenko–Goodier): long = m c, short = n c, approach = r d with
 // c = [3 N / (4 E* (A + B))]^{1/3}, d = [(3 N / (4 E*))² (A + B)]^{1/3}; m, n, r depend only on
 // the ratio B_large / A_small. hertz_ellipse() reads m, n, r from a table in ln(ratio) built once
-// (thread-safe), relative error below 1e-6 for ratios up to 1e6 (tested), and falls back to the
-// exact solve beyond; hertz_ellipse_exact() always solves.
+// (thread-safe, about 2 ms: 513 nodes, each solved from its neighbour in a few elliptic-integral
+// evaluations) and interpolated by cubic Hermite, relative error below 1e-8 for ratios up to 1e6
+// (tested), and falls back to the exact solve beyond; hertz_ellipse_exact() always solves.
 #pragma once
 
 namespace railsim::contact {

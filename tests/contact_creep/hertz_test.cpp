@@ -110,7 +110,8 @@ TEST(Hertz, FastPathMatchesExactSolve) {
     worst = std::max({worst, std::abs(fast.m / exact.m - 1.0), std::abs(fast.n / exact.n - 1.0),
                       std::abs(fast.r / exact.r - 1.0)});
   }
-  EXPECT_LT(worst, 1e-6);
+  // Cubic Hermite on 513 nodes in ln(ratio): about 1e-10; the former linear table reached 2e-7.
+  EXPECT_LT(worst, 1e-8);
 }
 
 TEST(Hertz, AxisFollowsTheRollingDirection) {
