@@ -10,9 +10,17 @@
 //   effective matrix a0 M + a1 B, the force at (X_n, (X_n − X_{n−1})/Δt). Linearised, that is
 //   the two-step recursion X_{n+1} = P X_n + Q X_{n−1}; stable when the 2n × 2n companion
 //   matrix [P Q; I 0] has spectral radius ≤ 1.
+//   For a mode damped only through f (the creep), that lag moves the limit from Ω ≤ 2 to
+//   Ω ≤ 2(√(1 + ζ²) − ζ), and to Δt ≤ 2/|λ| for a pure damper (tests/bench/
+//   test_central_difference_lagged_limit.cpp has the closed form).
 // The predicted step is found by bisection on Δt (relative resolution 1e-4), assuming the
 // stable steps form an interval (0, Δt_max]. The classical estimate 2/ω_max, ω_max the largest
 // |λ|, is given beside it: it ignores damping and the lagged velocity.
+// This is the limit at the equilibrium. On the vehicle the stiffest mode is the wheelsets' spin
+// under longitudinal creep (real λ ≈ −3890 1/s at y = 0 with linear creep), whose creep
+// coefficient follows the contact patch: linearised at |y| = 3 mm, |λ| ≈ 2950 1/s. A decay run
+// from 3 mm therefore shows this limit only once its wheelsets have settled near y = 0 (about
+// 3–5 s of the decay case); shorter runs are stable at larger steps.
 #pragma once
 
 #include <Eigen/Dense>
