@@ -8,7 +8,9 @@
 
 #include "benchmarks/stability_prediction.h"
 #include "contact/data_path.h"
+#include "solver/case_file.h"
 #include "solver/methods.h"
+#include "solver/simulation.h"
 
 namespace railsim::benchmarks {
 namespace {
@@ -41,17 +43,33 @@ bool decay_run_stable(const MethodSetting& setting, double dt, double duration, 
                       const std::vector<std::string>& sets) {
   auto overrides = decay_overrides(setting, dt, duration);
   overrides.sets.insert(overrides.sets.end(), sets.begin(), sets.end());
-  const DecayRun run = run_decay_case(overrides);
-  std::string why;
-  if (run.diverged) {
-    why = run.reason;
-  } else if (!std::isfinite(run.final_norm) || run.final_norm > kGrowthLimit * run.initial_norm) {
-    std::ostringstream out;
-    out << "‖X‖∞ grew from " << run.initial_norm << " to " << run.final_norm;
-    why = out.str();
+  const auto case_file = solver::load_case(contact::data_path("cases/decay_3mm.json"), overrides);
+  solver::Simulation simulation(case_file);
+  const integrators::Integrator& integrator = simulation.integrator();
+  const double t_half = 0.5 * simulation.duration();
+  double v_first = 0.0, v_second = 0.0;  // largest ‖Ẋ‖∞ in each half of the run
+  const solver::RunReport report =
+      simulation.run([&](double t, const std::vector<double>& /*channels*/) {
+        const double v = integrator.V().lpNorm<Eigen::Infinity>();
+        double& peak = t <= t_half ? v_first : v_second;
+        peak = std::max(peak, v);
+        return std::isfinite(v);
+      });
+  const double final_norm = integrator.X().lpNorm<Eigen::Infinity>();
+  const double initial_norm = simulation.initial_displacement().lpNorm<Eigen::Infinity>();
+  std::ostringstream why;
+  if (!report.complete) {
+    why << report.reason;
+  } else if (!std::isfinite(final_norm) || !std::isfinite(v_second)) {
+    why << "non-finite state at the end";
+  } else if (final_norm > kGrowthLimit * initial_norm) {
+    why << "‖X‖∞ grew from " << initial_norm << " to " << final_norm;
+  } else if (v_second > kGrowthLimit * v_first) {
+    why << "largest ‖Ẋ‖∞ grew from " << v_first << " in the first half to " << v_second
+        << " in the second";
   }
-  if (reason != nullptr) *reason = why;
-  return why.empty();
+  if (reason != nullptr) *reason = why.str();
+  return why.str().empty();
 }
 
 StableStep largest_stable_step(const MethodSetting& setting, double start, double factor,

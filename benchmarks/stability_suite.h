@@ -7,9 +7,13 @@
 // - for the explicit methods, the linear prediction (benchmarks/stability_prediction.h) from
 //   the eigenvalues of the system linearised at its equilibrium, and 2/ω_max.
 // A run counts as stable when it reached its end (no divergence, no solver failure, no
-// wheelset beyond the contact table) and ‖X‖∞ at the end is at most kGrowthLimit · ‖X₀‖∞ (a
-// free decay must not grow; an instability grows exponentially, so the verdict is not
-// sensitive to the factor).
+// wheelset beyond the contact table), ‖X‖∞ at the end is at most kGrowthLimit · ‖X₀‖∞, and the
+// largest ‖Ẋ‖∞ over the second half of the run is at most kGrowthLimit times that over the
+// first half (a free decay must not grow; an instability grows exponentially, so the verdict
+// is not sensitive to the factor). The velocity test is needed for central difference: its
+// instability of the stiffest creep-damped modes (the wheelsets' spin, a real eigenvalue
+// λ ≈ −3900 1/s) is the period-2 root ρ = 1 + λΔt < −1, whose displacement is only Δt/2 times
+// its velocity, and it comes in bursts that the end state ‖X‖∞ alone does not see.
 // The implicit methods also run with force_at_old_state = 1 (the force taken at the old state
 // without Newton iteration, as a linear code would), which is what turns some unconditionally
 // stable methods conditionally stable on this nonlinear system.

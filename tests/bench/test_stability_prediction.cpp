@@ -4,8 +4,8 @@
 //    difference is stable up to Δt = 2/ω_max, RK4 up to 2√2/ω_max (|R(iy)| ≤ 1 ⇔ y ≤ 2√2).
 //    The linear prediction must reproduce both within 0.1 %.
 // 2. The largest stable step of central difference on the decay case with linear creep, found
-//    by bisection to 2 % on short runs, matches the prediction from the eigenvalues of the
-//    system linearised at its equilibrium within 5 %.
+//    by bisection to 2 % on runs of the whole case (5 s), matches the prediction from the
+//    eigenvalues of the system linearised at its equilibrium within 5 %.
 // Fails when the companion matrix of the central-difference recursion, the eigenvalues of the
 // first-order matrix, or the run-based stability verdict are wrong, or when the vehicle's
 // force Jacobians at the equilibrium miss a stiff contribution.
@@ -41,9 +41,16 @@ TEST(StabilityPrediction, MassChainTextbookLimits) {
   EXPECT_FALSE(predicted_stable_step("newmark", lin).has_value());
 }
 
-// DISABLED: measured 0.650 ms by bisection against 0.516 ms predicted (26 %, not 5 %); the
-// cause is open (benchmarks/README.md, Stability). Run with --gtest_also_run_disabled_tests.
-TEST(StabilityPrediction, DISABLED_CentralDifferenceBisectionMatchesEigenvalues) {
+// The prediction is the limit at the equilibrium y = 0. The stiffest mode there is the
+// wheelsets' spin, damped by the longitudinal creep (a real λ ≈ −3890 1/s: Δt_max ≈ 2/|λ|), and
+// its creep coefficient depends on the contact patch: linearised along the 3 mm decay, |λ| is
+// about 2950 1/s at |y| = 3 mm (limit 0.68 ms) and 3150 1/s at |y| ≈ 0.5 mm (0.64 ms). A short
+// run only crosses y ≈ 0 briefly, so it finds a larger step (0.65 ms on 0.3 s runs); the run
+// must last until the wheelsets settle near the equilibrium: the whole 5 s of the case. The
+// instability there is the period-2 root ρ ≈ 1 + λΔt < −1, seen in the spin rates (bursts to
+// 50 rad/s at 0.52 ms) while ‖X‖∞ hardly grows, hence the verdict's velocity test
+// (benchmarks/stability_suite.h); on ‖X‖∞ at the end alone, 5 s runs give 0.529 ms (+2.5 %).
+TEST(StabilityPrediction, CentralDifferenceBisectionMatchesEigenvalues) {
   // Linear creep: FASTSIM's saturation bounds an explicit instability of the creep-damped
   // modes, so the nonlinear case stays bounded above the linear limit (see benchmarks/README).
   const std::vector<std::string> sets = {"/contact/creep_model=linear"};
@@ -56,7 +63,7 @@ TEST(StabilityPrediction, DISABLED_CentralDifferenceBisectionMatchesEigenvalues)
   ASSERT_TRUE(predicted.has_value());
   ASSERT_GT(*predicted, 0.0);
   StabilitySuiteOptions options;
-  options.duration = 0.3;
+  options.duration = simulation.duration();  // the whole decay case
   options.resolution = 0.02;
   options.sets = sets;
   const StableStep found =
