@@ -34,6 +34,14 @@ target_link_libraries(railsim_contact PUBLIC Eigen3::Eigen)
 # Bundled data (profiles, published tables) is read at run time from the source tree; the
 # environment variable RAILSIM_DATA_DIR overrides the location.
 target_compile_definitions(railsim_contact PUBLIC RAILSIM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The FASTSIM table (contact/fastsim_table.h) is generated at build time by direct FASTSIM.
+set(fastsim_table_file ${CMAKE_BINARY_DIR}/fastsim_table.bin)
+target_compile_definitions(railsim_contact PUBLIC RAILSIM_FASTSIM_TABLE="${fastsim_table_file}")
+add_executable(generate_fastsim_table tools/generate_fastsim_table.cpp)
+target_link_libraries(generate_fastsim_table PRIVATE railsim_contact railsim_warnings)
+add_custom_command(OUTPUT ${fastsim_table_file}
+  COMMAND generate_fastsim_table ${fastsim_table_file} DEPENDS generate_fastsim_table VERBATIM)
+add_custom_target(fastsim_table ALL DEPENDS ${fastsim_table_file})
 
 railsim_library(railsim_integrators integrators)
 target_link_libraries(railsim_integrators PUBLIC Eigen3::Eigen SUNDIALS::KLU)
@@ -56,6 +64,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solver/cli/*
 add_executable(railsim ${cli_sources})
 target_link_libraries(railsim PRIVATE railsim_benchmarks railsim_solver railsim_warnings)
 set_target_properties(railsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_dependencies(railsim fastsim_table)
 
 enable_testing()
 add_subdirectory(tests)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "contact/fastsim.h"
+#include "contact/fastsim_table.h"
 #include "contact/linear_creep.h"
 
 namespace railsim::contact {
@@ -16,8 +17,13 @@ std::unique_ptr<CreepForceModel> make_creep_force_model(const std::string& name,
     const int ny = options.grid_y == 0 ? Fastsim::kDefaultStripsY : options.grid_y;
     return std::make_unique<Fastsim>(nx, ny);
   }
+  if (name == "fastsim-table") {
+    const int nx = options.grid_x == 0 ? Fastsim::kDefaultCellsX : options.grid_x;
+    const int ny = options.grid_y == 0 ? Fastsim::kDefaultStripsY : options.grid_y;
+    return std::make_unique<FastsimTable>(nx, ny);
+  }
   throw std::invalid_argument("creep force model: unknown name '" + name +
-                              "'; expected one of: linear, fastsim");
+                              "'; expected one of: linear, fastsim, fastsim-table");
 }
 
 }  // namespace railsim::contact

@@ -52,7 +52,8 @@ struct CreepModelOptions {
   int grid_y = 0;  ///< FASTSIM strips along y (0: the model's default)
 };
 
-/// "linear" or "fastsim". Throws std::invalid_argument naming the valid models.
+/// "linear", "fastsim" or "fastsim-table" (contact/fastsim_table.h). Throws std::invalid_argument
+/// naming the valid models.
 std::unique_ptr<CreepForceModel> make_creep_force_model(const std::string& name,
                                                         const CreepModelOptions& options = {});
 

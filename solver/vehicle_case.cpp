@@ -91,7 +91,7 @@ model::VehicleParameters parse_vehicle(const JsonSection& vehicle, const JsonSec
   p.poisson = contact.number_or("poisson", p.poisson, 0.0, 0.5, "");
   p.mu = contact.number("mu", 0.0, 1.0, "");
   p.kalker_reduction = contact.number("kalker_reduction", 0.01, 1.0, "");
-  p.creep_model = contact.choice("creep_model", {"linear", "fastsim"});
+  p.creep_model = contact.choice("creep_model", {"linear", "fastsim", "fastsim-table"});
   p.rolling_radius = contact.has("rolling_radius") &&
                              contact.choice("rolling_radius", {"mean", "nominal"}) == "nominal"
                          ? model::RollingRadiusChoice::kNominal

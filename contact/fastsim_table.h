@@ -1,0 +1,63 @@
+// FASTSIM looked up from a table instead of recomputed (creep model "fastsim-table").
+//
+// The idea is Kalker's USETAB (1996): tabulate the creep-force law over normalised inputs once,
+// interpolate at run time. Here the law is our own FASTSIM at its default 24 × 24 grid, reduced
+// to four dimensionless inputs (a/b, ux, uy, us; contact/fastsim_normalised.h), folded by its
+// symmetries and mapped onto bounded coordinates (contact/fastsim_table_axes.h). The values
+// (contact/fastsim_table_data.h) are generated at build time and read once per process.
+// Interpolation is multilinear over the 16 surrounding nodes.
+//
+// Accuracy against direct FASTSIM (tests/contact_creep/fastsim_table_test.cpp, 20 000 random
+// inputs spread over the table's coordinates, a/b 0.2 … 6): median error 5e-4 μN, 99 % below
+// 5e-3 μN, largest 0.022 μN in Fx, Fy and 0.010 μN ℓ in Mz (ℓ = a^{1/3} b^{2/3}). The brief's
+// 2e-3 μN everywhere is not reached: FASTSIM's force has near-kinks (the onset of sliding
+// under spin, its own 24 × 24 grid) that multilinear interpolation smears over a cell. In the
+// linear range (|u| ≤ 1e-3) the error is ≤ 0.25 % of the linear terms. Cost: see
+// `railsim bench contact` ("fastsim-table").
+//
+// Outside the table — a/b outside [0.2, 6], a FASTSIM grid other than the table's, μ = 0,
+// non-finite creepages — the model evaluates FASTSIM directly: it never extrapolates.
+#pragma once
+
+#include <string>
+
+#include "contact/fastsim.h"
+#include "contact/fastsim_table_data.h"
+
+namespace railsim::contact {
+
+class FastsimTable final : public CreepForceModel {
+ public:
+  /// FASTSIM's grid; the table serves only the grid it was built with (the default), any
+  /// other grid is evaluated directly. Throws std::invalid_argument for a bad grid, or if the
+  /// table file is missing or malformed (naming the file).
+  explicit FastsimTable(int cells_x = Fastsim::kDefaultCellsX,
+                        int strips_y = Fastsim::kDefaultStripsY);
+
+  std::string name() const override { return "fastsim-table"; }
+  /// Throws std::invalid_argument for a bad patch. Allocates nothing.
+  CreepForces compute(const ContactPatch& patch, const Creepages& creepages) const override;
+
+  /// True when `patch` is looked up rather than evaluated directly (creepages finite).
+  bool tabulated(const ContactPatch& patch) const;
+  /// The interpolated dimensionless forces; only for a/b inside the table's range.
+  NormalisedForces lookup(const NormalisedCreep& input) const;
+
+  const FastsimTableData* table() const { return table_; }  ///< null on a non-default grid
+
+ private:
+  Fastsim direct_;
+  const FastsimTableData* table_ = nullptr;
+};
+
+/// Multilinear interpolation in `table` (any axes); a/b must lie inside its range.
+NormalisedForces interpolate_fastsim_table(const FastsimTableData& table,
+                                           const NormalisedCreep& input);
+
+/// The table file: $RAILSIM_FASTSIM_TABLE if set, else the one generated in the build tree.
+std::string fastsim_table_path();
+
+/// The table of the default grid, read on first use and kept for the process.
+const FastsimTableData& shared_fastsim_table();
+
+}  // namespace railsim::contact
