@@ -9,6 +9,7 @@
 
 #include "benchmarks/contact_geometry_timing.h"
 #include "contact/fastsim.h"
+#include "contact/fastsim_table.h"
 #include "contact/hertz.h"
 #include "contact/kalker.h"
 #include "contact/linear_creep.h"
@@ -77,6 +78,13 @@ std::vector<ContactTiming> measure_contact_speed() {
                      return fastsim.compute(patch, {1e-3, -8e-4 + 1e-7 * (i % 100), 0.2}).Fy;
                    })});
   }
+  const FastsimTable table;  // the same creepages as FASTSIM above, looked up
+  out.push_back({"fastsim-table (24x24)", time_per_call(200000, [&](int i) {
+                   return table.compute(patch, {1e-3, -8e-4 + 1e-7 * (i % 100), 0.2}).Fy;
+                 })});
+  out.push_back({"fastsim-table file load (once per run)", time_per_call(1, [](int) {
+                   return static_cast<double>(load_fastsim_table(fastsim_table_path()).data()[0]);
+                 })});
   return out;
 }
 

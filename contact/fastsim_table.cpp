@@ -48,19 +48,23 @@ NormalisedForces interpolate_fastsim_table(const FastsimTableData& table,
     lower[d] = std::min(static_cast<int>(c), nodes[d] - 2);
     fraction[d] = c - lower[d];
   }
-  const std::size_t stride[4] = {table.offset(1, 0, 0, 0), table.offset(0, 1, 0, 0),
-                                 table.offset(0, 0, 1, 0), table.offset(0, 0, 0, 1)};
-  const float* base = table.values.data() + table.offset(lower[0], lower[1], lower[2], lower[3]);
+  const std::size_t stride_ratio = table.offset(1, 0, 0, 0);
+  const std::size_t stride_magnitude = table.offset(0, 1, 0, 0);
+  const std::size_t stride_direction = table.offset(0, 0, 1, 0);
+  const float* base = table.data() + table.offset(lower[0], lower[1], lower[2], lower[3]);
+  // The 8 corners in (ratio, magnitude, direction); along spin the two nodes are adjacent.
+  const double w_spin[2] = {1.0 - fraction[3], fraction[3]};
   double sum[3] = {0.0, 0.0, 0.0};
-  for (int corner = 0; corner < 16; ++corner) {
-    double weight = 1.0;
-    std::size_t offset = 0;
-    for (int d = 0; d < 4; ++d) {
-      const bool upper = (corner >> d) & 1;
-      weight *= upper ? fraction[d] : 1.0 - fraction[d];
-      offset += upper ? stride[d] : 0;
+  for (int i = 0; i < 2; ++i) {
+    const double w_i = i == 0 ? 1.0 - fraction[0] : fraction[0];
+    for (int j = 0; j < 2; ++j) {
+      const double w_ij = w_i * (j == 0 ? 1.0 - fraction[1] : fraction[1]);
+      for (int k = 0; k < 2; ++k) {
+        const double w_ijk = w_ij * (k == 0 ? 1.0 - fraction[2] : fraction[2]);
+        const float* v = base + i * stride_ratio + j * stride_magnitude + k * stride_direction;
+        for (int c = 0; c < 3; ++c) sum[c] += w_ijk * (w_spin[0] * v[c] + w_spin[1] * v[3 + c]);
+      }
     }
-    for (int k = 0; k < 3; ++k) sum[k] += weight * base[offset + k];
   }
   NormalisedForces f{folded.sign_x * g.s * sum[0], folded.sign_y * g.s * sum[1],
                      folded.sign_y * g.s * sum[2]};
@@ -85,7 +89,12 @@ CreepForces FastsimTable::compute(const ContactPatch& patch, const Creepages& cr
       std::isfinite(creepages.xi) && std::isfinite(creepages.eta) && std::isfinite(creepages.phi);
   if (!finite || !tabulated(patch)) return direct_.compute(patch, creepages);
   const KalkerCoefficients kalker = kalker_creep_coefficients(patch.a / patch.b, patch.poisson);
-  CreepForces out = denormalise_forces(patch, lookup(normalise_creep(patch, creepages, kalker)));
+  const NormalisedCreep u = normalise_creep(patch, creepages, kalker);
+  constexpr double kHuge = 1e150;  // beyond this u² would overflow in the coordinates
+  if (!(std::abs(u.ux) + std::abs(u.uy) + std::abs(u.us) < kHuge)) {
+    return direct_.compute(patch, creepages);
+  }
+  CreepForces out = denormalise_forces(patch, lookup(u));
   out.kalker = kalker;
   return out;
 }

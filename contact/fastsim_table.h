@@ -12,8 +12,9 @@
 // 5e-3 μN, largest 0.022 μN in Fx, Fy and 0.010 μN ℓ in Mz (ℓ = a^{1/3} b^{2/3}). The brief's
 // 2e-3 μN everywhere is not reached: FASTSIM's force has near-kinks (the onset of sliding
 // under spin, its own 24 × 24 grid) that multilinear interpolation smears over a cell. In the
-// linear range (|u| ≤ 1e-3) the error is ≤ 0.25 % of the linear terms. Cost: see
-// `railsim bench contact` ("fastsim-table").
+// linear range (|u| ≤ 1e-3) the error is ≤ 0.25 % of the linear terms. Cost (`railsim bench
+// --suite contact`, loaded machine): 0.53 µs per contact against 14 µs for direct FASTSIM;
+// mapping the file: 0.05 ms.
 //
 // Outside the table — a/b outside [0.2, 6], a FASTSIM grid other than the table's, μ = 0,
 // non-finite creepages — the model evaluates FASTSIM directly: it never extrapolates.

@@ -8,8 +8,6 @@
 namespace railsim::contact {
 namespace {
 
-double spin_weight(double a_over_b) { return std::cbrt(a_over_b); }
-
 constexpr double kHalfPi = 0.5 * std::numbers::pi;
 
 }  // namespace
@@ -29,15 +27,17 @@ FoldedCreep fold_creep(const NormalisedCreep& u) {
 }
 
 GridPoint grid_point(const FastsimTableAxes& axes, const NormalisedCreep& u) {
-  const double rho = std::hypot(u.ux, u.uy);
-  const double w = spin_weight(u.a_over_b) * u.us;
-  const double r = std::hypot(rho, w);
+  const double rho2 = u.ux * u.ux + u.uy * u.uy;  // (std::hypot is slow; no overflow here)
+  const double rho = std::sqrt(rho2);
+  const double log_ratio = std::log(u.a_over_b);
+  const double w = std::exp(log_ratio / 3.0) * u.us;  // spin weight (a/b)^{1/3}
+  const double r = std::sqrt(rho2 + w * w);
   GridPoint g;
   g.s = r / (1.0 + r);
   const double psi = rho > 0.0 ? std::atan2(u.uy, u.ux) : 0.0;
   const double eps = r > 0.0 ? std::atan2(w, rho) : 0.0;
   const double log_min = std::log(axes.ratio_min), log_max = std::log(axes.ratio_max);
-  g.ratio = (std::log(u.a_over_b) - log_min) / (log_max - log_min) * (axes.ratio_nodes - 1);
+  g.ratio = (log_ratio - log_min) / (log_max - log_min) * (axes.ratio_nodes - 1);
   g.magnitude = g.s * (axes.magnitude_nodes - 1);
   g.direction = std::clamp(psi / kHalfPi, 0.0, 1.0) * (axes.direction_nodes - 1);
   g.spin = std::clamp(eps / std::numbers::pi + 0.5, 0.0, 1.0) * (axes.spin_nodes - 1);
@@ -60,7 +60,7 @@ NormalisedCreep node_input(const FastsimTableAxes& axes, int ratio, int magnitud
   const double rho = r * std::cos(eps);
   u.ux = rho * std::cos(psi);
   u.uy = rho * std::sin(psi);
-  u.us = r * std::sin(eps) / spin_weight(u.a_over_b);
+  u.us = r * std::sin(eps) / std::exp(std::log(u.a_over_b) / 3.0);  // over (a/b)^{1/3}
   return u;
 }
 

@@ -1,9 +1,15 @@
 // Building, writing and reading the FASTSIM table (see fastsim_table_data.h).
 #include "contact/fastsim_table_data.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 
 #include "contact/fastsim.h"
@@ -35,7 +41,10 @@ NormalisedForces fastsim_table_node_value(const Fastsim& fastsim, const FastsimT
 }
 
 FastsimTableData build_fastsim_table(const Fastsim& fastsim, const FastsimTableAxes& axes) {
-  FastsimTableData t{axes, fastsim.cells_x(), fastsim.strips_y(), {}};
+  FastsimTableData t;
+  t.axes = axes;
+  t.cells_x = fastsim.cells_x();
+  t.strips_y = fastsim.strips_y();
   t.values.resize(3 * static_cast<std::size_t>(axes.nodes()));
   for (int i = 0; i < axes.ratio_nodes; ++i) {
     for (int j = 0; j < axes.magnitude_nodes; ++j) {
@@ -66,20 +75,30 @@ void save_fastsim_table(const FastsimTableData& t, const std::string& path) {
   h.ratio_max = t.axes.ratio_max;
   std::ofstream out(path, std::ios::binary);
   out.write(reinterpret_cast<const char*>(&h), sizeof h);
-  out.write(reinterpret_cast<const char*>(t.values.data()),
-            static_cast<std::streamsize>(t.values.size() * sizeof(float)));
+  out.write(
+      reinterpret_cast<const char*>(t.data()),
+      static_cast<std::streamsize>(3 * static_cast<std::size_t>(t.axes.nodes()) * sizeof(float)));
   if (!out) refuse(path, "cannot be written");
 }
 
 FastsimTableData load_fastsim_table(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) refuse(path, "cannot be opened (it is generated at build time)");
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) refuse(path, "cannot be opened (it is generated at build time)");
+  struct stat st {};
+  const bool stat_ok = ::fstat(fd, &st) == 0;
+  const auto size = static_cast<std::size_t>(stat_ok ? st.st_size : 0);
+  void* map =
+      size >= sizeof(Header) ? ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0) : MAP_FAILED;
+  ::close(fd);
+  if (map == MAP_FAILED) refuse(path, "expected a readable file of at least a header");
+  FastsimTableData t;
+  t.mapping = std::shared_ptr<const void>(
+      map, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
   Header h{};
-  in.read(reinterpret_cast<char*>(&h), sizeof h);
-  if (!in || std::memcmp(h.magic, kMagic, sizeof kMagic) != 0) {
+  std::memcpy(&h, map, sizeof h);
+  if (std::memcmp(h.magic, kMagic, sizeof kMagic) != 0) {
     refuse(path, "expected a header starting with RSFSTAB1");
   }
-  FastsimTableData t;
   t.axes = {h.ratio_nodes, h.magnitude_nodes, h.direction_nodes,
             h.spin_nodes,  h.ratio_min,       h.ratio_max};
   t.cells_x = h.cells_x;
@@ -89,12 +108,11 @@ FastsimTableData load_fastsim_table(const std::string& path) {
                     h.direction_nodes * h.spin_nodes < 1000000 && h.ratio_min > 0.0 &&
                     h.ratio_max > h.ratio_min;
   if (!sane) refuse(path, "expected node counts ≥ 2 and 0 < ratio_min < ratio_max");
-  t.values.resize(3 * static_cast<std::size_t>(t.axes.nodes()));
-  in.read(reinterpret_cast<char*>(t.values.data()),
-          static_cast<std::streamsize>(t.values.size() * sizeof(float)));
-  if (!in || in.peek() != std::char_traits<char>::eof()) {
-    refuse(path, "expected exactly " + std::to_string(t.values.size()) + " float values");
+  const std::size_t count = 3 * static_cast<std::size_t>(t.axes.nodes());
+  if (size != sizeof h + count * sizeof(float)) {
+    refuse(path, "expected " + std::to_string(count) + " float values after the header");
   }
+  t.mapped = reinterpret_cast<const float*>(static_cast<const char*>(map) + sizeof h);
   return t;
 }
 

@@ -115,7 +115,7 @@ TEST(FastsimTable, FileMatchesRegeneratedNodes) {
     const int k = static_cast<int>(rng() % a.direction_nodes),
               l = static_cast<int>(rng() % a.spin_nodes);
     const auto v = rc::fastsim_table_node_value(fastsim, a, i, j, k, l);
-    const float* stored = t.values.data() + t.offset(i, j, k, l);
+    const float* stored = t.data() + t.offset(i, j, k, l);
     EXPECT_NEAR(stored[0], v.fx, 1e-6 * std::max(1.0, std::abs(v.fx)));
     EXPECT_NEAR(stored[1], v.fy, 1e-6 * std::max(1.0, std::abs(v.fy)));
     EXPECT_NEAR(stored[2], v.mz, 1e-6 * std::max(1.0, std::abs(v.mz)));
