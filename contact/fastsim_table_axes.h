@@ -27,7 +27,7 @@ struct FastsimTableAxes {
 };
 
 /// The grid the table is built on.
-inline constexpr FastsimTableAxes kFastsimTableAxes{17, 49, 25, 65, 0.2, 6.0};
+inline constexpr FastsimTableAxes kFastsimTableAxes{25, 49, 25, 65, 0.2, 6.0};
 
 /// An input mapped into ux ≥ 0, uy ≥ 0, with the signs that map the outputs back:
 /// F = (sign_x fx, sign_y fy, sign_y mz) of the folded input's outputs.

@@ -4,7 +4,7 @@
 //
 // The file is written at build time by tools/generate_fastsim_table (a CMake custom command)
 // and mapped into memory once per process (mmap: no copy, pages come in as they are used, so
-// loading costs microseconds, not the 16 MB read). Layout (little-endian): the 8 bytes "RSFSTAB1",
+// loading costs microseconds, not the 24 MB read). Layout (little-endian): the 8 bytes "RSFSTAB1",
 // int32 ratio, magnitude, direction and spin node counts, int32 FASTSIM cells_x and strips_y,
 // float64 ratio_min and ratio_max, then nodes × 3 float32 (fx, fy, mz over s), the spin index
 // fastest, then direction, magnitude, ratio.

@@ -123,8 +123,8 @@ TEST(FastsimTable, FileMatchesRegeneratedNodes) {
 }
 
 // What the table reaches over the domain (measured with a margin; see the test below).
-constexpr double kFastsimTableMaxForceError = 0.03;    // |ΔFx|, |ΔFy| over μN
-constexpr double kFastsimTableMaxMomentError = 0.015;  // |ΔMz| over μN a^⅓ b^⅔
+constexpr double kFastsimTableMaxForceError = 0.025;   // |ΔFx|, |ΔFy| over μN
+constexpr double kFastsimTableMaxMomentError = 0.012;  // |ΔMz| over μN a^⅓ b^⅔
 
 TEST(FastsimTable, AgreesWithDirectFastsimOverTheDomain) {
   // The brief's target is 2e-3 μN; FASTSIM's force has near-kinks (onset of sliding under
@@ -147,8 +147,8 @@ TEST(FastsimTable, AgreesWithDirectFastsimOverTheDomain) {
   std::sort(errors.begin(), errors.end());
   EXPECT_LE(max_f, kFastsimTableMaxForceError);
   EXPECT_LE(max_m, kFastsimTableMaxMomentError);
-  EXPECT_LE(errors[errors.size() / 2], 1e-3);  // the median is well inside the brief's target
-  EXPECT_LE(errors[errors.size() * 99 / 100], 7e-3);
+  EXPECT_LE(errors[errors.size() / 2], 7e-4);  // the median is well inside the brief's target
+  EXPECT_LE(errors[errors.size() * 99 / 100], 5e-3);
   std::printf(
       "table vs direct: max |dF|/(muN) %.3g, max |dMz|/(muN a^1/3 b^2/3) %.3g, median %.3g, "
       "99%% %.3g\n",
