@@ -41,8 +41,11 @@ bool same(double a, double b) { return std::abs(a - b) <= 1e-10 * std::abs(b); }
 
 ImplicitIntegrator::ImplicitIntegrator(std::string name, double dt, ImplicitOptions options)
     : Integrator(std::move(name), dt), options_(options) {
-  if (!(options_.newton_tol > 0.0) || options_.newton_max_iter < 1) {
-    throw std::invalid_argument("newton_tol must be > 0 and newton_max_iter >= 1");
+  if (!(options_.newton_tol > 0.0) || options_.newton_max_iter < 1 || options_.jacobian_reuse < 1 ||
+      !(options_.newton_refresh_rate > 0.0 && options_.newton_refresh_rate < 1.0)) {
+    throw std::invalid_argument(
+        "newton_tol must be > 0, newton_max_iter >= 1, jacobian_reuse >= 1 and "
+        "newton_refresh_rate in (0, 1)");
   }
 }
 
@@ -75,11 +78,43 @@ void ImplicitIntegrator::do_start() {
   residual_.setZero(n);
   delta_.setZero(n);
   work_.setZero(n);
-  for (auto& key : factorized_) key.valid = false;
+  a_start_.setZero(n);
+  for (auto& slot : slots_) slot = SlotState{};
+  jacobian_version_ = 0;
+  jacobian_step_ = 0;
+  jacobians_stale_ = false;
 }
 
 bool ImplicitIntegrator::matrix_is_constant() {
   return options_.force_at_old_state || !system().force_depends_on_state();
+}
+
+bool ImplicitIntegrator::jacobians_due() const {
+  return !options_.modified_newton || jacobian_version_ == 0 || jacobians_stale_ ||
+         step_count() - jacobian_step_ >= options_.jacobian_reuse;
+}
+
+void ImplicitIntegrator::refresh_jacobians(double t, ConstVectorRef x, ConstVectorRef v) {
+  evaluate_jacobians(t, x, v);
+  ++jacobian_version_;
+  jacobian_step_ = step_count();
+  jacobians_stale_ = false;
+}
+
+bool ImplicitIntegrator::ensure_factorization(const AccelerationProblem& p, bool with_jacobians) {
+  SlotState& slot = slots_[p.slot];
+  const long version = with_jacobians ? jacobian_version_ : -1;
+  if (slot.valid && slot.jacobian_version == version && same(slot.c_x, p.c_x) &&
+      same(slot.c_v, p.c_v) && same(slot.w_m, p.w_m) && same(slot.w_f, p.w_f)) {
+    return true;
+  }
+  assemble_effective_matrix(p, with_jacobians);
+  if (!factorize(S_, p.slot)) {
+    slot.valid = false;
+    return false;
+  }
+  slot = {true, p.c_x, p.c_v, p.w_m, p.w_f, version};
+  return true;
 }
 
 void ImplicitIntegrator::assemble_effective_matrix(const AccelerationProblem& p,
@@ -95,57 +130,113 @@ void ImplicitIntegrator::assemble_effective_matrix(const AccelerationProblem& p,
   }
 }
 
-StepResult ImplicitIntegrator::solve_for_acceleration(const AccelerationProblem& p, VectorRef a,
-                                                      VectorRef x, VectorRef v) {
+void ImplicitIntegrator::compute_residual(const AccelerationProblem& p, ConstVectorRef a,
+                                          ConstVectorRef x, ConstVectorRef v) {
   auto& sys = system();
-  const bool linear = matrix_is_constant();
-  if (options_.force_at_old_state) evaluate_force(p.t, X(), V(), f_);
-  const double a_scale = std::max(a.lpNorm<Eigen::Infinity>(), A().lpNorm<Eigen::Infinity>());
-  for (int iteration = 1; iteration <= options_.newton_max_iter; ++iteration) {
+  // −R(a) = r − w_m M a − w_f (B v + K x − f)
+  residual_ = known_rhs_;
+  work_.noalias() = sys.mass() * a;
+  residual_ -= p.w_m * work_;
+  work_ = -f_;
+  work_.noalias() += sys.damping() * v;
+  work_.noalias() += sys.stiffness() * x;
+  residual_ -= p.w_f * work_;
+}
+
+StepResult ImplicitIntegrator::solve_linear(const AccelerationProblem& p, VectorRef a, VectorRef x,
+                                            VectorRef v) {
+  x = x_tilde_ + p.c_x * a;
+  v = v_tilde_ + p.c_v * a;
+  if (options_.force_at_old_state) {
+    evaluate_force(p.t, X(), V(), f_);
+  } else {
+    evaluate_force(p.t, x, v, f_);
+  }
+  compute_residual(p, a, x, v);
+  if (!ensure_factorization(p, false)) return StepResult::fail("the effective matrix is singular");
+  solve(residual_, delta_, p.slot);
+  a += delta_;
+  x = x_tilde_ + p.c_x * a;
+  v = v_tilde_ + p.c_v * a;
+  return a.allFinite() ? StepResult::accept() : StepResult::fail("non-finite acceleration");
+}
+
+ImplicitIntegrator::Attempt ImplicitIntegrator::iterate(const AccelerationProblem& p, VectorRef a,
+                                                        VectorRef x, VectorRef v, double scale,
+                                                        bool full) {
+  Attempt attempt;
+  double previous = 0.0, previous_ratio = 0.0;
+  double max_rate = 0.0;
+  for (int k = 1; k <= options_.newton_max_iter; ++k) {
+    if (k > 1 && full) refresh_jacobians(p.t, x, v);
+    if (!ensure_factorization(p, true)) return attempt;
+    evaluate_force(p.t, x, v, f_);
+    compute_residual(p, a, x, v);
+    solve(residual_, delta_, p.slot);
+    ++statistics_mutable().newton_iterations;
+    a += delta_;
     x = x_tilde_ + p.c_x * a;
     v = v_tilde_ + p.c_v * a;
-    if (!options_.force_at_old_state) evaluate_force(p.t, x, v, f_);
-    // −R(a) = r − w_m M a − w_f (B v + K x − f)
-    residual_ = known_rhs_;
-    work_.noalias() = sys.mass() * a;
-    residual_ -= p.w_m * work_;
-    work_ = -f_;
-    work_.noalias() += sys.damping() * v;
-    work_.noalias() += sys.stiffness() * x;
-    residual_ -= p.w_f * work_;
-    SlotKey& key = factorized_[p.slot];
-    const bool reuse = linear && key.valid && same(key.c_x, p.c_x) && same(key.c_v, p.c_v) &&
-                       same(key.w_m, p.w_m) && same(key.w_f, p.w_f);
-    if (!reuse) {
-      if (!linear) evaluate_jacobians(p.t, x, v);
-      assemble_effective_matrix(p, !linear);
-      if (!factorize(S_, p.slot)) {
-        key.valid = false;
-        return StepResult::fail("the effective matrix is singular");
+    const double d =
+        delta_.lpNorm<Eigen::Infinity>() / std::max(a.lpNorm<Eigen::Infinity>(), scale);
+    attempt.increment = d;
+    if (!std::isfinite(d)) return attempt;
+    double eta = 1.0;  // k = 1: no rate known yet, accepted only when d ≤ newton_tol
+    if (k > 1) {
+      const double ratio = previous > 0.0 ? d / previous : 0.0;
+      const double theta = k == 2 ? ratio : std::sqrt(ratio * previous_ratio);
+      previous_ratio = ratio;
+      attempt.rate = theta;
+      max_rate = std::max(max_rate, theta);
+      if (theta >= 1.0) {
+        if (!full) return attempt;  // diverging: retry with full Newton
+        previous = d;
+        continue;
       }
-      key = {linear, p.c_x, p.c_v, p.w_m, p.w_f};
+      eta = theta / (1.0 - theta);
+      if (!full && std::pow(theta, options_.newton_max_iter - k) * eta * d > options_.newton_tol) {
+        return attempt;  // cannot converge in the iterations left
+      }
     }
-    solve(residual_, delta_, p.slot);
-    a += delta_;
-    if (linear) {
-      x = x_tilde_ + p.c_x * a;
-      v = v_tilde_ + p.c_v * a;
-      return a.allFinite() ? StepResult::accept() : StepResult::fail("non-finite acceleration");
+    if (eta * d <= options_.newton_tol) {
+      if (!full && (max_rate > options_.newton_refresh_rate || 2 * k > options_.newton_max_iter)) {
+        jacobians_stale_ = true;  // slow: the next solve starts with fresh Jacobians
+      }
+      attempt.converged = true;
+      return attempt;
     }
-    ++statistics_mutable().newton_iterations;
-    const double increment = delta_.lpNorm<Eigen::Infinity>();
-    if (!std::isfinite(increment)) break;
-    if (increment <= options_.newton_tol * std::max(a.lpNorm<Eigen::Infinity>(), a_scale)) {
-      x = x_tilde_ + p.c_x * a;
-      v = v_tilde_ + p.c_v * a;
-      return StepResult::accept();
-    }
+    previous = d;
   }
+  return attempt;
+}
+
+StepResult ImplicitIntegrator::solve_for_acceleration(const AccelerationProblem& p, VectorRef a,
+                                                      VectorRef x, VectorRef v) {
+  if (matrix_is_constant()) return solve_linear(p, a, x, v);
+  const double scale = std::max(a.lpNorm<Eigen::Infinity>(), A().lpNorm<Eigen::Infinity>());
+  a_start_ = a;
+  x = x_tilde_ + p.c_x * a;
+  v = v_tilde_ + p.c_v * a;
+  if (jacobians_due()) refresh_jacobians(p.t, x, v);
+  const bool modified = options_.modified_newton;
+  Attempt attempt = iterate(p, a, x, v, scale, !modified);
+  if (attempt.converged) return StepResult::accept();
   ++statistics_mutable().newton_failures;
+  if (modified) {  // retry once from the initial guess with full Newton
+    a = a_start_;
+    x = x_tilde_ + p.c_x * a;
+    v = v_tilde_ + p.c_v * a;
+    refresh_jacobians(p.t, x, v);
+    attempt = iterate(p, a, x, v, scale, true);
+    if (attempt.converged) return StepResult::accept();
+    ++statistics_mutable().newton_failures;
+  }
+  jacobians_stale_ = true;
+  if (!slots_[p.slot].valid) return StepResult::fail("the effective matrix is singular");
   std::ostringstream msg;
   msg << "Newton did not converge in " << options_.newton_max_iter
-      << " iteration(s) (newton_tol = " << options_.newton_tol
-      << ", last increment |da| = " << delta_.lpNorm<Eigen::Infinity>() << ")";
+      << " iteration(s) (newton_tol = " << options_.newton_tol << ", last scaled increment "
+      << attempt.increment << ", contraction rate " << attempt.rate << ")";
   return StepResult::fail(msg.str());
 }
 

@@ -12,20 +12,59 @@
 //
 // Newton runs on the effective matrix
 //
-//     S = w_m M + w_f [c_v (B − ∂f/∂Ẋ) + c_x (K − ∂f/∂X)],
+//     S = w_m M + w_f [c_v (B − ∂f/∂Ẋ) + c_x (K − ∂f/∂X)].
 //
-// with the Jacobians re-evaluated at every iterate (full Newton), until the increment satisfies
-// ‖δa‖∞ ≤ newton_tol · max(‖a‖∞, ‖Ẍ_n‖∞). When S does not depend on the state (a system with
-// force_depends_on_state() == false, or force_at_old_state = 1) a single solve is exact, and S
-// is factorised once per factorisation slot for the whole run (it is constant at fixed Δt).
+// Modified Newton (default, as CVODE does): the Jacobians ∂f/∂X, ∂f/∂Ẋ and the factorisation
+// of S are kept across iterations and across steps. The Jacobians are re-evaluated (at the
+// predictor of the solve at hand) when
+//   - they are jacobian_reuse steps old or older,
+//   - the previous solve converged slowly (its contraction rate exceeded newton_refresh_rate,
+//     or it took more than half of newton_max_iter iterations),
+//   - a modified-Newton solve fails: it is retried once from its initial guess with full Newton
+//     (fresh Jacobians at every iterate) before the step is declared failed; a step whose
+//     Jacobians change within the step (a contact point jumping on the vehicle) needs that.
+// S is refactorised with the kept Jacobians when c_x, c_v, w_m or w_f differ from those it was
+// factorised with (another Δt; each factorisation slot keeps its own S), and whenever the
+// Jacobians are refreshed. Full Newton (modified_newton = 0) re-evaluates the Jacobians and
+// refactorises S at every iterate.
+//
+// Convergence (Hairer & Wanner, Solving ODEs II, §IV.8, as in RADAU5): with the scaled
+// increments d_k = ‖δa_k‖∞ / max(‖a‖∞, ‖a₀‖∞, ‖Ẍ_n‖∞) (a₀ the initial guess), the contraction
+// rate is θ_k = d_k/d_{k−1} (k = 2) or √(θ'_k θ'_{k−1}) with θ'_k = d_k/d_{k−1} (k > 2), and the
+// solve has converged when
+//
+//     η_k d_k ≤ newton_tol,   η_k = θ_k/(1 − θ_k),
+//
+// an estimate of the distance of a_k from the solution. At k = 1 no rate is known and η = 1
+// (the first iterate is accepted only when d_1 ≤ newton_tol; RADAU5's η carried over from the
+// previous solve accepted 2 % increments after a quadratically converging solve). A modified-Newton
+// attempt is abandoned early when θ_k ≥ 1 or when θ_k^(max_iter − k) η_k d_k > newton_tol (it
+// cannot converge in the iterations left), and retried with full Newton.
+//
+// When S does not depend on the state (a system with force_depends_on_state() == false, or
+// force_at_old_state = 1) a single solve is exact, and S is factorised once per factorisation
+// slot for the whole run (it is constant at fixed Δt).
 //
 // force_at_old_state = 1 is the treatment of a linear code: f is evaluated once per solve at the
 // time t and the state (X_n, Ẋ_n) at the start of the step, and left out of S.
 //
+// Statistics: newton_iterations counts every solve with S inside Newton, newton_failures every
+// attempt that did not converge (a failed step with modified Newton counts two, its attempt and
+// the full retry; a retry that converges leaves one), and
+// the base class counts Jacobian evaluations and factorisations where they happen.
+//
 // Parameters of every implicit method (registry: implicit_parameters()):
-//   newton_tol          relative increment tolerance, (0, 0.1], default 1e-8
-//   newton_max_iter     iterations per solve, [1, 100], default 10
-//   force_at_old_state  flag, default 0
+//   newton_tol           tolerance on η d, (0, 0.1], default 1e-8
+//   newton_max_iter      iterations per solve attempt, [1, 100], default 10
+//   force_at_old_state   flag, default 0
+//   modified_newton      flag, default 1 (0: full Newton)
+//   jacobian_reuse       steps a Jacobian is kept at most, [1, 1e6], default 50
+//   newton_refresh_rate  contraction rate above which the next solve refreshes the Jacobians,
+//                        (0, 1), default 0.1
+// The defaults are measured on the 3 km case (newmark, hht, bathe at Δt = 5 ms, first 25 s):
+// against 20 and 0.3 they take fewer iterations, Jacobians and failed attempts (newmark 12 741
+// iterations, 197 Jacobians, 16 failed attempts against 12 977, 346, 35); keeping the Jacobian
+// longer than 50 steps saves < 5 % of the wall time, the force evaluations being what is left.
 #pragma once
 
 #include <string>
@@ -39,6 +78,9 @@ struct ImplicitOptions {
   double newton_tol = 1e-8;
   int newton_max_iter = 10;
   bool force_at_old_state = false;
+  bool modified_newton = true;
+  int jacobian_reuse = 50;
+  double newton_refresh_rate = 0.1;
 };
 
 /// One equilibrium equation to be solved for the acceleration.
@@ -69,19 +111,43 @@ class ImplicitIntegrator : public Integrator {
   Vector x_tilde_, v_tilde_, known_rhs_;
 
  private:
+  /// What one Newton attempt ended with.
+  struct Attempt {
+    bool converged = false;
+    double increment = 0.0;  ///< last scaled increment d_k
+    double rate = 0.0;       ///< last contraction-rate estimate θ_k (0 before k = 2)
+  };
+
   bool matrix_is_constant();
+  StepResult solve_linear(const AccelerationProblem& p, VectorRef a, VectorRef x, VectorRef v);
+  /// The Jacobians are older than jacobian_reuse steps, missing, or marked stale.
+  bool jacobians_due() const;
+  void refresh_jacobians(double t, ConstVectorRef x, ConstVectorRef v);
+  /// Makes the factorisation of the slot current for p and the present Jacobians.
+  bool ensure_factorization(const AccelerationProblem& p, bool with_jacobians);
   void assemble_effective_matrix(const AccelerationProblem& p, bool with_jacobians);
+  /// −R(a) into residual_, with x, v the state of `a`.
+  void compute_residual(const AccelerationProblem& p, ConstVectorRef a, ConstVectorRef x,
+                        ConstVectorRef v);
+  /// Newton iterations from `a`. full: Jacobians refreshed at every iterate after the first;
+  /// otherwise the kept ones, abandoned early when it cannot converge (a full retry follows).
+  Attempt iterate(const AccelerationProblem& p, VectorRef a, VectorRef x, VectorRef v, double scale,
+                  bool full);
 
   ImplicitOptions options_;
   SparseMatrix S_;  ///< effective matrix on the union pattern of M, B, K, ∂f/∂X, ∂f/∂Ẋ
   // Positions in S_'s values of the entries of M, B, K, ∂f/∂X, ∂f/∂Ẋ (in InnerIterator order).
   std::vector<int> map_M_, map_B_, map_K_, map_dfdX_, map_dfdV_;
-  Vector f_, residual_, delta_, work_;
-  struct SlotKey {
+  Vector f_, residual_, delta_, work_, a_start_;
+  struct SlotState {
     bool valid = false;
     double c_x = 0.0, c_v = 0.0, w_m = 0.0, w_f = 0.0;
+    long jacobian_version = -1;  ///< which Jacobians S holds (-1: none)
   };
-  SlotKey factorized_[kFactorizationSlots];
+  SlotState slots_[kFactorizationSlots];
+  long jacobian_version_ = 0;  ///< count of Jacobian evaluations this run (0: none yet)
+  long jacobian_step_ = 0;     ///< step_count() when the Jacobians were evaluated
+  bool jacobians_stale_ = false;
 };
 
 }  // namespace railsim::integrators

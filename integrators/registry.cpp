@@ -23,20 +23,37 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-/// newton_tol, newton_max_iter, force_at_old_state (implicit_solve.h).
+/// The Newton parameters of implicit_solve.h, defaults from ImplicitOptions.
 std::vector<ParameterSpec> with_implicit(std::vector<ParameterSpec> own) {
-  own.push_back({"newton_tol", 1e-8, 0.0, 0.1, false, true,
-                 "relative Newton increment tolerance |da| <= tol |a|"});
-  own.push_back(
-      {"newton_max_iter", 10, 1, 100, true, true, "Newton iterations per solve", false, true});
-  own.push_back({"force_at_old_state", 0, 0, 1, true, true,
+  const ImplicitOptions d;
+  own.push_back({"newton_tol", d.newton_tol, 0.0, 0.1, false, true,
+                 "Newton tolerance on the estimated error theta/(1-theta) |da|/|a| "
+                 "(Hairer-Wanner)"});
+  own.push_back({"newton_max_iter", static_cast<double>(d.newton_max_iter), 1, 100, true, true,
+                 "Newton iterations per solve attempt", false, true});
+  own.push_back({"force_at_old_state", d.force_at_old_state ? 1.0 : 0.0, 0, 1, true, true,
                  "1: f at the old state (X_n, V_n), no Newton, as a linear code", true});
+  own.push_back({"modified_newton", d.modified_newton ? 1.0 : 0.0, 0, 1, true, true,
+                 "1: modified Newton, Jacobians and factorisation kept across iterations and "
+                 "steps; 0: full Newton, both refreshed at every iterate",
+                 true});
+  own.push_back({"jacobian_reuse", static_cast<double>(d.jacobian_reuse), 1, 1e6, true, true,
+                 "modified Newton: most steps a Jacobian is kept", false, true});
+  own.push_back({"newton_refresh_rate", d.newton_refresh_rate, 0.0, 1.0, false, false,
+                 "modified Newton: contraction rate above which the next solve refreshes the "
+                 "Jacobians"});
   return own;
 }
 
 ImplicitOptions implicit_options(const Parameters& p) {
-  return {p.at("newton_tol"), static_cast<int>(p.at("newton_max_iter")),
-          p.at("force_at_old_state") != 0.0};
+  ImplicitOptions o;
+  o.newton_tol = p.at("newton_tol");
+  o.newton_max_iter = static_cast<int>(p.at("newton_max_iter"));
+  o.force_at_old_state = p.at("force_at_old_state") != 0.0;
+  o.modified_newton = p.at("modified_newton") != 0.0;
+  o.jacobian_reuse = static_cast<int>(p.at("jacobian_reuse"));
+  o.newton_refresh_rate = p.at("newton_refresh_rate");
+  return o;
 }
 
 std::vector<MethodInfo> build_table() {

@@ -9,7 +9,7 @@
 //   factorisations only for methods that solve, Newton iterations ≥ steps on a nonlinear system).
 // - parameter checking: out-of-range values and unknown names are refused, naming the parameter.
 // - failure: a step whose Newton iteration fails (newton_max_iter = 1 on Duffing) leaves the
-//   state and time untouched and is counted as a Newton failure.
+//   state and time untouched and counts its two failed attempts (modified, then full Newton).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -87,7 +87,8 @@ TEST_P(EveryMethod, StatisticsAreConsistent) {
   EXPECT_GE(s.linear_solves, s.factorizations);
   if (info.implicit) {
     EXPECT_GE(s.newton_iterations, s.steps);
-    EXPECT_GE(s.jacobian_evaluations, s.steps);
+    EXPECT_GE(s.jacobian_evaluations, 1);                 // modified Newton keeps them across steps
+    EXPECT_LE(s.jacobian_evaluations, s.factorizations);  // each fresh Jacobian is factorised
     EXPECT_GE(s.factorizations, 1);
   } else {
     EXPECT_EQ(s.newton_iterations, 0);
@@ -136,7 +137,8 @@ TEST_P(EveryMethod, AFailedStepChangesNothing) {
   EXPECT_EQ(integrator->A()[0], A0[0]);
   EXPECT_EQ(integrator->statistics().steps, 0);
   EXPECT_EQ(integrator->statistics().rejected_steps, 1);
-  EXPECT_EQ(integrator->statistics().newton_failures, 1);
+  // Modified Newton (the default) fails, then its full-Newton retry: two failed attempts.
+  EXPECT_EQ(integrator->statistics().newton_failures, 2);
 }
 
 std::vector<std::string> method_names() {
