@@ -38,9 +38,11 @@ class AlphaMethod final : public ImplicitIntegrator {
  private:
   void do_start() override;
   StepResult do_step(double h) override;
+  void on_accept() override;
 
   AlphaParameters p_;
   Vector f_n_, work_;
+  Vector A_previous_, A_old_;  ///< Ẍ_{n−1}; Ẍ_n kept during a step (for the initial guess)
 };
 
 }  // namespace railsim::integrators
