@@ -95,7 +95,7 @@ SuiteOutput run_work_precision_suite(const WorkPrecisionOptions& options) {
   std::ostringstream md, csv;
   md << "Machine: " << machine_description() << ". Decay case, run.duration = " << options.duration
      << " s. Error: largest over body.y, body.yaw, body.roll, ws1-4.y, ws1-4.yaw of max|x - "
-        "x_ref| / max|x_ref|, reference cvode rtol 1e-10.\n\n"
+        "x_ref| / max|x_ref|, reference cvode rtol 1e-10; adaptive runs with atol = 1e-3 rtol.\n\n"
         "| method | step / rtol | error | wall [s] | force evals | steps |\n"
         "|---|---|---|---|---|---|\n";
   csv << "method,label,dt,rtol,complete,error,wall_time_s,force_evaluations,steps,reason\n";
@@ -106,7 +106,10 @@ SuiteOutput run_work_precision_suite(const WorkPrecisionOptions& options) {
                                        : options.explicit_steps;
     for (double g : grid) {
       MethodSetting s = setting;
-      if (info.adaptive) s.params["rtol"] = g;
+      if (info.adaptive) {
+        s.params["rtol"] = g;
+        s.params["atol"] = kAbsoluteScale * g;
+      }
       const Record run = record(decay_overrides(s, info.adaptive ? 0.0 : g, options.duration));
       const double error =
           run.complete ? relative_error(run, reference) : std::numeric_limits<double>::infinity();

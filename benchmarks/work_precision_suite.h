@@ -4,7 +4,9 @@
 // ws1…4.yaw), the largest difference from the reference over the output samples divided by
 // the channel's largest reference magnitude; the error is the largest of these (relative).
 // Runs: every fixed-step method over a grid of steps (explicit ones over smaller steps), the
-// adaptive ones over a range of rtol. Cost: wall time and force evaluations.
+// adaptive ones over a range of rtol, each with atol = kAbsoluteScale · rtol (a fixed atol, such
+// as the default 1e-8, would cap their accuracy: an error floor near 4e-3 at any rtol). Cost:
+// wall time and force evaluations.
 #pragma once
 
 #include <vector>
@@ -12,6 +14,10 @@
 #include "benchmarks/oscillator_suite.h"
 
 namespace railsim::benchmarks {
+
+/// Displacement scale of the decay case's motion [m, rad; m/s, rad/s for the rates]: the
+/// adaptive runs use atol = kAbsoluteScale · rtol.
+constexpr double kAbsoluteScale = 1e-3;
 
 struct WorkPrecisionOptions {
   double duration = 2.0;  ///< simulated time [s]
