@@ -29,7 +29,8 @@ DecayRun run_decay(const solver::CaseFile& case_file, const std::string& channel
   run.dt = info.adaptive ? 0.0 : case_file.integrator.dt;
   run.channel = channel;
 
-  std::vector<double> t, x;
+  std::vector<double>& t = run.t;
+  std::vector<double>& x = run.x;
   const auto expected =
       static_cast<std::size_t>(simulation.duration() / case_file.run.output_interval + 2.0);
   t.reserve(expected);

@@ -26,6 +26,7 @@ struct DecayRun {
   integrators::Parameters params;  ///< resolved
   double dt = 0.0;                 ///< [s]; 0 for adaptive methods
   std::string channel = "body.y";
+  std::vector<double> t, x;  ///< the channel as recorded: output times [s] and values
   bool stable = false;
   bool diverged = false;  ///< the run itself failed (exit status 1)
   std::string reason;

@@ -1,7 +1,12 @@
 #include "benchmarks/decay_suite.h"
 
+#include <array>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "solver/methods.h"
 
@@ -71,6 +76,42 @@ const std::vector<PaperDecayTable>& paper_decay_tables() {
   return tables;
 }
 
+namespace {
+
+// Body deflection against time for a set of runs, as the paper's Figs. 26–30: one figure, one
+// line per run (diverged runs up to where they stopped).
+class DeflectionFigure {
+ public:
+  DeflectionFigure(std::string name, std::string title)
+      : name_(std::move(name)), title_(std::move(title)) {}
+  void add(const std::string& label, const DecayRun& run) {
+    if (run.t.empty()) return;
+    if (!labels_.empty()) data_ << "\n\n";
+    labels_.push_back(label);
+    for (std::size_t i = 0; i < run.t.size(); ++i) {
+      if (std::isfinite(run.x[i])) data_ << run.t[i] << ' ' << run.x[i] * 1e3 << '\n';
+    }
+  }
+  SuiteFigure figure() const {
+    std::ostringstream plot;
+    plot << "set grid\nset key outside right\nset xlabel 't [s]'\nset ylabel 'body.y [mm]'\n"
+            "set yrange [-3.5:3.5]\nset title '"
+         << title_ << "'\nplot ";
+    for (std::size_t i = 0; i < labels_.size(); ++i) {
+      plot << (i ? ", " : "") << "'" << name_ << ".dat' index " << i
+           << " using 1:2 with lines lw 1.2 dt " << i / 7 + 1 << " title '" << labels_[i] << "'";
+    }
+    return {name_, data_.str(), plot.str()};
+  }
+
+ private:
+  std::string name_, title_;
+  std::vector<std::string> labels_;
+  std::ostringstream data_;
+};
+
+}  // namespace
+
 SuiteOutput run_decay_suite(const DecaySuiteOptions& options) {
   SuiteOutput out;
   out.json = {
@@ -96,6 +137,20 @@ SuiteOutput run_decay_suite(const DecaySuiteOptions& options) {
     return run;
   };
 
+  // Per step column: hht and hht-paper over γ (Figs. 26–30), and every other method.
+  std::vector<std::array<DeflectionFigure, 2>> hht_figures;
+  std::vector<DeflectionFigure> method_figures;
+  for (std::size_t c = 0; c < options.steps.size(); ++c) {
+    const std::string step = number(options.steps[c] * 1e3, 2) + " ms";
+    const std::string suffix = "-step" + std::to_string(c + 1);
+    hht_figures.push_back(
+        {DeflectionFigure("decay-hht" + suffix, "hht, dt = " + step + " (Figs. 26-30)"),
+         DeflectionFigure("decay-hht-paper" + suffix, "hht-paper (printed (40)), dt = " + step)});
+    method_figures.emplace_back("decay-methods" + suffix,
+                                "every method, dt = " + step + " (adaptive: rtol " +
+                                    number(options.rtols[c], 0, false) + ")");
+  }
+
   md << "### HHT against the paper's Tables 6–9\n\n"
         "| γ | Δt | source | x1 | x2 | x3 | x4 | x5 | Λ13 | Λ35 | Λ15 | Λ24 | Λø | D | "
         "period [s] |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -109,6 +164,8 @@ SuiteOutput run_decay_suite(const DecaySuiteOptions& options) {
       }
       for (const char* name : {"hht", "hht-paper"}) {
         const auto run = run_one({name, {{"gamma", table.gamma}}}, c);
+        hht_figures[c][std::string(name) == "hht" ? 0 : 1].add(
+            std::string(name) + " gamma=" + number(table.gamma, 2), run);
         md << "| " << table.gamma << " | " << step_label(run, 0) << " | " << name << " ("
            << verdict(run) << ") |" << figure_cells(run) << ' '
            << (run.stable ? number(run.decay.period, 4) : "—") << " |\n";
@@ -124,6 +181,7 @@ SuiteOutput run_decay_suite(const DecaySuiteOptions& options) {
   for (const auto& setting : others) {
     for (std::size_t c = 0; c < options.steps.size(); ++c) {
       const auto run = run_one(setting, c);
+      method_figures[c].add(setting_label(setting), run);
       const auto& s = run.report.statistics;
       md << "| " << setting_label(setting) << " | " << step_label(run, options.rtols[c]) << " | "
          << verdict(run) << " |" << figure_cells(run) << ' '
@@ -136,6 +194,10 @@ SuiteOutput run_decay_suite(const DecaySuiteOptions& options) {
     }
   }
   if (!notes.str().empty()) md << "\nRuns without a table:\n\n" << notes.str();
+  for (std::size_t c = 0; c < options.steps.size(); ++c) {
+    for (const auto& f : hht_figures[c]) out.figures.push_back(f.figure());
+    out.figures.push_back(method_figures[c].figure());
+  }
   out.markdown = md.str();
   out.csv = csv.str();
   return out;

@@ -36,9 +36,10 @@ SuiteOutput run_speed_suite(const SpeedOptions& options) {
               {"duration", options.duration},
               {"rows", nlohmann::json::array()}};
   std::ostringstream md, csv;
-  md << "Machine: " << machine_description() << ". cases/track_3km.json, first " << options.duration
-     << " s (" << options.duration * 20.0
-     << " m at 20 m/s) only. Fixed steps: the largest stable step on the decay case, capped at "
+  md << "Machine: " << machine_description() << ". cases/track_3km.json, "
+     << (options.duration > 0.0 ? "first " + std::to_string(options.duration) + " s only"
+                                : std::string("the whole track (149.5 s at 20 m/s)"))
+     << ". Fixed steps: the largest stable step on the decay case, capped at "
      << options.dt_cap * 1e3
      << " ms.\n\n"
         "| method | step | complete | wall [s] | real-time factor | steps | force evals | "

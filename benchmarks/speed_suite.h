@@ -3,10 +3,8 @@
 // Fixed-step methods run at their largest stable step on the decay case (from the stability
 // suite when it ran in the same process, else found here by bisection to 10 %), capped at
 // dt_cap; when that step fails on the track (curves load the flanges), at half of it, once.
-// Adaptive methods run at rtol 1e-6. The track is run over its first `duration` seconds only
-// (the full 150 s at 20 m/s is too slow for the suite on a two-core machine); the default
-// 25 s (500 m from s = 10 m) covers the first straight, the first transition and most of the
-// first arc.
+// Adaptive methods run at rtol 1e-6. The whole track is run (duration 0: the case's 149.5 s);
+// a shorter `duration` [s] runs its first part only.
 #pragma once
 
 #include "benchmarks/oscillator_suite.h"
@@ -14,8 +12,8 @@
 namespace railsim::benchmarks {
 
 struct SpeedOptions {
-  double duration = 25.0;  ///< simulated time [s]
-  double dt_cap = 0.005;   ///< largest fixed step used [s]
+  double duration = 0.0;  ///< simulated time [s]; 0: the whole case
+  double dt_cap = 0.005;  ///< largest fixed step used [s]
   double rtol = 1e-6;
 };
 

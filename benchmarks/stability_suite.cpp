@@ -119,6 +119,45 @@ StableStep largest_stable_step(const MethodSetting& setting, double start, doubl
   return result;
 }
 
+namespace {
+
+// The explicit methods' largest stable step on the whole decay case with linear creep, against
+// the prediction from the eigenvalues of that system linearised at its equilibrium. (With
+// FASTSIM the saturation of the creep forces bounds an explicit instability of the creep-damped
+// modes: the run then chatters at the bound instead of growing, and the main table's steps
+// lie above the prediction.)
+void explicit_prediction_section(const StabilitySuiteOptions& options, std::ostream& md,
+                                 nlohmann::json& json) {
+  StabilitySuiteOptions linear = options;
+  linear.sets.push_back("/contact/creep_model=linear");
+  solver::CaseOverrides overrides;
+  overrides.sets = linear.sets;
+  const auto case_file = solver::load_case(contact::data_path("cases/decay_3mm.json"), overrides);
+  solver::Simulation simulation(case_file);
+  linear.duration = simulation.duration();
+  const LinearisedSystem lin = linearise(simulation.system());
+  md << "\n### Explicit methods against the eigenvalue prediction\n\nLinear creep, the whole "
+     << linear.duration << " s decay case per run, bisection to " << options.resolution * 100
+     << " %.\n\n| method | predicted Δt | largest stable Δt | first unstable Δt | found / "
+        "predicted | runs |\n|---|---|---|---|---|---|\n";
+  json["explicit_prediction"] = nlohmann::json::array();
+  for (const char* method : {"central-difference", "rk4", "trapezoid2"}) {
+    const auto predicted = predicted_stable_step(method, lin);
+    if (!predicted) continue;
+    const StableStep step = largest_stable_step({method, {}}, *predicted, 1.05, linear);
+    md << "| " << method << " | " << ms(*predicted) << " | " << ms(step.dt) << " | "
+       << (step.bracket_hi > 0.0 ? ms(step.bracket_hi) : "—") << " | " << std::setprecision(3)
+       << step.dt / *predicted << " | " << step.runs << " |\n";
+    json["explicit_prediction"].push_back({{"method", method},
+                                           {"predicted_dt", *predicted},
+                                           {"largest_stable_dt", step.dt},
+                                           {"first_unstable_dt", step.bracket_hi},
+                                           {"runs", step.runs}});
+  }
+}
+
+}  // namespace
+
 SuiteOutput run_stability_suite(const StabilitySuiteOptions& options) {
   // The linearised decay case, for the explicit methods' prediction.
   const auto case_file = solver::load_case(contact::data_path("cases/decay_3mm.json"));
@@ -198,6 +237,7 @@ SuiteOutput run_stability_suite(const StabilitySuiteOptions& options) {
     if (predicted) j["predicted_dt"] = *predicted;
     out.json["rows"].push_back(j);
   }
+  explicit_prediction_section(options, md, out.json);
   out.markdown = md.str();
   out.csv = csv.str();
   return out;

@@ -14,6 +14,9 @@
 // instability of the stiffest creep-damped modes (the wheelsets' spin, a real eigenvalue
 // λ ≈ −3900 1/s) is the period-2 root ρ = 1 + λΔt < −1, whose displacement is only Δt/2 times
 // its velocity, and it comes in bursts that the end state ‖X‖∞ alone does not see.
+// A second table runs the explicit methods on the whole decay case with linear creep and sets
+// their largest stable step beside the eigenvalue prediction (FASTSIM's saturation bounds an
+// explicit instability, so the main table's explicit steps lie above the prediction).
 // The implicit methods also run with force_at_old_state = 1 (the force taken at the old state
 // without Newton iteration, as a linear code would), which is what turns some unconditionally
 // stable methods conditionally stable on this nonlinear system.

@@ -1,6 +1,7 @@
 // railsim bench [--suite NAME] [--out DIR]: the integrator benchmark suites. Each suite is one
 // row of suites() below: a name, a line of description and a function that prints its Markdown
 // table on stdout and writes NAME.md, NAME.csv and NAME.json into DIR (when given).
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include "benchmarks/stability_suite.h"
 #include "benchmarks/work_precision_suite.h"
 #include "solver/cli/commands.h"
+#include "solver/plot.h"
 
 namespace railsim::cli {
 namespace {
@@ -43,7 +45,29 @@ int run_oscillators(const std::string& out_dir) {
   return 0;
 }
 
-/// Prints a suite's Markdown under a heading and writes NAME.md, NAME.csv, NAME.json.
+/// Writes each figure's data and script into out_dir and runs gnuplot on it there (NAME.png);
+/// without gnuplot on PATH the data and scripts are kept and a note goes to stderr.
+void emit_figures(const std::string& out_dir, const std::vector<benchmarks::SuiteFigure>& figures) {
+  const std::string gnuplot = solver::find_gnuplot();
+  for (const auto& f : figures) {
+    write_file(out_dir, f.name + ".dat", f.data);
+    write_file(out_dir, f.name + ".gp",
+               "set terminal pngcairo size 1200,800 noenhanced font ',10'\nset output '" + f.name +
+                   ".png'\n" + f.script + "\nset output\n");
+    if (gnuplot.empty()) {
+      std::cerr << "bench: gnuplot not on PATH; " << f.name << ".png not drawn\n";
+      continue;
+    }
+    const std::string command = "cd '" + out_dir + "' && '" + gnuplot + "' '" + f.name + ".gp'";
+    if (std::system(command.c_str()) != 0) {
+      throw std::runtime_error("gnuplot failed on " +
+                               (std::filesystem::path(out_dir) / (f.name + ".gp")).string());
+    }
+  }
+}
+
+/// Prints a suite's Markdown under a heading and writes NAME.md, NAME.csv, NAME.json and the
+/// suite's figures.
 int emit_suite(const std::string& out_dir, const std::string& name, const std::string& title,
                const benchmarks::SuiteOutput& result) {
   std::cout << "## " << title << "\n\n" << result.markdown << '\n';
@@ -51,6 +75,7 @@ int emit_suite(const std::string& out_dir, const std::string& name, const std::s
     write_file(out_dir, name + ".md", "## " + title + "\n\n" + result.markdown);
     write_file(out_dir, name + ".csv", result.csv);
     write_file(out_dir, name + ".json", result.json.dump(2) + "\n");
+    emit_figures(out_dir, result.figures);
   }
   return 0;
 }
@@ -71,7 +96,7 @@ int run_contact(const std::string& out_dir) {
 }
 int run_chain(const std::string& out_dir) {
   const auto r = benchmarks::run_chain_cost_suite();
-  return emit_suite(out_dir, "chain", "Chain cost", {r.markdown, r.csv, r.json});
+  return emit_suite(out_dir, "chain", "Chain cost", {r.markdown, r.csv, r.json, {}});
 }
 int run_speed(const std::string& out_dir) {
   return emit_suite(out_dir, "speed", "Speed", benchmarks::run_speed_suite());

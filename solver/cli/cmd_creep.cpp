@@ -29,7 +29,8 @@ const CommandSpec& creep_command_spec() {
           {"poisson", "V", "Poisson's ratio, in [0, 0.5] (default 0.28)"},
           {"G", "PA", "combined shear modulus, > 0 [Pa] (default 8.0e10)"},
           {"reduction", "F", "factor on all Kalker coefficients, > 0 (default 1; paper: 0.67)"},
-          {"model", "NAME", "fastsim (default) or linear"},
+          {"model", "NAME",
+           "fastsim (default), fastsim-table (FASTSIM 24x24 looked up from its table) or linear"},
           {"grid", "NX,NY", "FASTSIM cells along x and strips along y, each >= 1 (default 24,24)"},
           {"json", "", "print one JSON object"},
       },
@@ -89,8 +90,9 @@ int creep_command_run(const ParsedArgs& args) {
   s.phi = args.number_required("phi");
 
   const std::string model_name = args.get("model").value_or("fastsim");
-  if (model_name != "fastsim" && model_name != "linear") {
-    throw std::invalid_argument("--model: expected fastsim or linear, got '" + model_name + "'");
+  if (model_name != "fastsim" && model_name != "fastsim-table" && model_name != "linear") {
+    throw std::invalid_argument("--model: expected fastsim, fastsim-table or linear, got '" +
+                                model_name + "'");
   }
   CreepModelOptions options;
   if (const auto grid = args.get("grid")) {
