@@ -27,13 +27,7 @@ namespace {
 using railsim::test::source_path;
 using railsim::test::write_file;
 
-const ContactGeometryTable& s1002_table() {
-  static const ContactGeometryTable table = ContactGeometryTable::build(
-      Profile::read(source_path("cases/profiles/S1002.txt")),
-      Profile::read(source_path("cases/profiles/UIC60_inclined_1in40.txt")),
-      WheelsetTrackGeometry{}, 0.012, 0.0001);
-  return table;
-}
+using railsim::test::s1002_table;
 
 // A wheel tread z = A (cosh(u/L) − 1) (concave, curvature A/L² cosh(u/L), 1/0.6 m at the taping
 // line) on a circular rail head of radius R_r = 200 mm, both sampled at 0.05 mm (the profile

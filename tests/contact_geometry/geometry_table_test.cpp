@@ -25,13 +25,7 @@ using railsim::test::AnalyticS1002;
 using railsim::test::source_path;
 using railsim::test::write_file;
 
-const ContactGeometryTable& s1002_table() {
-  static const ContactGeometryTable table = ContactGeometryTable::build(
-      Profile::read(source_path("cases/profiles/S1002.txt")),
-      Profile::read(source_path("cases/profiles/UIC60_inclined_1in40.txt")),
-      WheelsetTrackGeometry{}, 0.012, 0.0001);
-  return table;
-}
+using railsim::test::s1002_table;
 
 TEST(ContactGeometry, MirrorSymmetry) {
   const auto& pts = s1002_table().points();

@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "contact/contact_geometry.h"
+#include "contact/profile.h"
+
 namespace railsim::test {
 
 inline std::string source_path(const std::string& relative) {
@@ -77,5 +80,14 @@ class AnalyticS1002 {
   static double sq(double x) { return x * x; }
   std::map<std::string, double> c_;
 };
+
+/// The bundled S1002 on UIC60 1:40 table, ±12 mm at 0.1 mm, built once per test binary.
+inline const contact::ContactGeometryTable& s1002_table() {
+  static const contact::ContactGeometryTable table = contact::ContactGeometryTable::build(
+      contact::Profile::read(source_path("cases/profiles/S1002.txt")),
+      contact::Profile::read(source_path("cases/profiles/UIC60_inclined_1in40.txt")),
+      contact::WheelsetTrackGeometry{}, 0.012, 0.0001);
+  return table;
+}
 
 }  // namespace railsim::test

@@ -16,6 +16,7 @@
 
 #include "integrators/registry.h"
 #include "integrators/systems/test_systems.h"
+#include "method_test_name.h"
 #include "tests/integrators/exact_oscillator.h"
 
 namespace railsim::integrators {
@@ -160,13 +161,7 @@ TEST_P(NewtonPath, ForceAtOldStateTakesNoNewtonIteration) {
 INSTANTIATE_TEST_SUITE_P(Implicit, NewtonPath,
                          ::testing::Values("newmark", "hht", "generalized-alpha", "wilson",
                                            "houbolt", "park", "bathe"),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           for (auto& c : name) {
-                             if (c == '-') c = '_';
-                           }
-                           return name;
-                         });
+                         testing::MethodTestName());
 
 }  // namespace
 }  // namespace railsim::integrators

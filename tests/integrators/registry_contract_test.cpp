@@ -18,6 +18,7 @@
 
 #include "integrators/registry.h"
 #include "integrators/systems/test_systems.h"
+#include "method_test_name.h"
 #include "tests/integrators/exact_oscillator.h"
 
 namespace railsim::integrators {
@@ -148,13 +149,7 @@ std::vector<std::string> method_names() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryMethod, ::testing::ValuesIn(method_names()),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           for (auto& c : name) {
-                             if (c == '-') c = '_';
-                           }
-                           return name;
-                         });
+                         testing::MethodTestName());
 
 TEST(Registry, ListsTheHandWrittenMethods) {
   for (const char* name : {"central-difference", "newmark", "hht", "hht-paper", "generalized-alpha",
