@@ -16,18 +16,13 @@
 
 #include "integrators/registry.h"
 #include "integrators/systems/test_systems.h"
-#include "method_test_name.h"
+#include "method_test_support.h"
 #include "tests/integrators/exact_oscillator.h"
 
 namespace railsim::integrators {
 namespace {
 
-const MethodInfo& method(const std::string& name) {
-  for (const auto& m : hand_written_methods()) {
-    if (m.name == name) return m;
-  }
-  throw std::invalid_argument("no method " + name);
-}
+const MethodInfo& method(const std::string& name) { return testing::hand_written_method(name); }
 
 TEST(NewmarkEnergy, TrapezoidalRuleConservesTheEnergyOfAnUndampedChain) {
   systems::MassChain chain(12, 2.0, 500.0, 0.0, 0.0);

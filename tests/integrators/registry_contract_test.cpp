@@ -18,7 +18,7 @@
 
 #include "integrators/registry.h"
 #include "integrators/systems/test_systems.h"
-#include "method_test_name.h"
+#include "method_test_support.h"
 #include "tests/integrators/exact_oscillator.h"
 
 namespace railsim::integrators {
@@ -28,12 +28,7 @@ using systems::Duffing;
 using systems::LinearOscillator;
 using testing::ExactOscillator;
 
-const MethodInfo& method(const std::string& name) {
-  for (const auto& m : hand_written_methods()) {
-    if (m.name == name) return m;
-  }
-  throw std::invalid_argument("no method " + name);
-}
+const MethodInfo& method(const std::string& name) { return testing::hand_written_method(name); }
 
 /// Error at t_end (|x − x_e| + |ẋ − ẋ_e|/ω) of a run at step dt.
 double final_error(const MethodInfo& info, const ExactOscillator& exact, double dt, double t_end) {
