@@ -84,7 +84,7 @@ std::string setting_label(const MethodSetting& setting) {
   return out.str();
 }
 
-solver::CaseOverrides decay_overrides(const MethodSetting& setting, double dt, double duration) {
+solver::CaseOverrides setting_overrides(const MethodSetting& setting, double dt, double duration) {
   solver::CaseOverrides o;
   o.method = setting.method;
   if (!solver::find_method(setting.method).adaptive) o.dt = dt;

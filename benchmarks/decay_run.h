@@ -52,10 +52,11 @@ const std::vector<MethodSetting>& suite_methods();
 /// "hht gamma=0.15" (no parameters: the name alone).
 std::string setting_label(const MethodSetting& setting);
 
-/// Overrides of the decay case for a setting at step dt [s] (ignored by adaptive methods) and,
-/// when duration > 0, a shorter run [s].
-solver::CaseOverrides decay_overrides(const MethodSetting& setting, double dt,
-                                      double duration = 0.0);
+/// Overrides of a case (the decay case, or the track in the speed and work-precision suites) for
+/// a setting at step dt [s] (ignored by adaptive methods) and, when duration > 0, a shorter
+/// run [s].
+solver::CaseOverrides setting_overrides(const MethodSetting& setting, double dt,
+                                        double duration = 0.0);
 
 /// Runs the loaded case. Throws std::invalid_argument for bad input (unknown channel, bad
 /// method or parameters).

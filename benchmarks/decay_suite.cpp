@@ -129,7 +129,7 @@ SuiteOutput run_decay_suite(const DecaySuiteOptions& options) {
     const double rtol = options.rtols.at(column);
     MethodSetting s = setting;
     if (solver::find_method(s.method).adaptive) s.params["rtol"] = rtol;
-    DecayRun run = run_decay_case(decay_overrides(s, dt, options.duration));
+    DecayRun run = run_decay_case(setting_overrides(s, dt, options.duration));
     auto j = decay_json(run);
     j["label"] = setting_label(setting);
     out.json["rows"].push_back(j);

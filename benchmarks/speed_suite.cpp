@@ -15,7 +15,7 @@ namespace {
 
 solver::RunReport run_track(const MethodSetting& setting, double dt, double duration) {
   const auto case_file = solver::load_case(contact::data_path("cases/track_3km.json"),
-                                           decay_overrides(setting, dt, duration));
+                                           setting_overrides(setting, dt, duration));
   solver::Simulation simulation(case_file);
   return simulation.run({});
 }

@@ -41,7 +41,7 @@ std::optional<double> known_stable_step(const std::string& label) {
 
 bool decay_run_stable(const MethodSetting& setting, double dt, double duration, std::string* reason,
                       const std::vector<std::string>& sets) {
-  auto overrides = decay_overrides(setting, dt, duration);
+  auto overrides = setting_overrides(setting, dt, duration);
   overrides.sets.insert(overrides.sets.end(), sets.begin(), sets.end());
   const auto case_file = solver::load_case(contact::data_path("cases/decay_3mm.json"), overrides);
   solver::Simulation simulation(case_file);

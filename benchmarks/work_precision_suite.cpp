@@ -82,7 +82,7 @@ struct Stretch {
 
 solver::CaseOverrides stretch_overrides(const Stretch& stretch, const MethodSetting& setting,
                                         double dt) {
-  solver::CaseOverrides o = decay_overrides(setting, dt);
+  solver::CaseOverrides o = setting_overrides(setting, dt);
   o.sets.insert(o.sets.end(), stretch.sets.begin(), stretch.sets.end());
   return o;
 }

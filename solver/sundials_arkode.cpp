@@ -64,11 +64,7 @@ integrators::StepResult ArkodeIntegrator::do_step(double h) {
   if (flag < 0) return failure("ARKStepEvolve", flag, name);
   flag = ARKStepGetDky(ark, t_reached, 1, dky_.get());
   if (flag < 0) return failure("ARKStepGetDky", flag, name);
-  const int n = size();
-  X_next() = view(y_.get()).head(n);
-  V_next() = view(y_.get()).tail(n);
-  A_next() = view(dky_.get()).tail(n);
-  return integrators::StepResult::accept(t_reached);
+  return accept_state(t_reached, y_.get(), dky_.get());
 }
 
 void ArkodeIntegrator::copy_statistics() {

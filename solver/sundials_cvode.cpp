@@ -55,11 +55,7 @@ integrators::StepResult CvodeIntegrator::do_step(double h) {
   if (flag < 0) return failure("CVode", flag, name);
   flag = CVodeGetDky(cv, t_reached, 1, dky_.get());
   if (flag < 0) return failure("CVodeGetDky", flag, name);
-  const int n = size();
-  X_next() = view(y_.get()).head(n);
-  V_next() = view(y_.get()).tail(n);
-  A_next() = view(dky_.get()).tail(n);
-  return integrators::StepResult::accept(t_reached);
+  return accept_state(t_reached, y_.get(), dky_.get());
 }
 
 void CvodeIntegrator::copy_statistics() {

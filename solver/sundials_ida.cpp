@@ -54,11 +54,7 @@ integrators::StepResult IdaIntegrator::do_step(double h) {
   flag = IDASolve(ida, t_stop, &t_reached, y_.get(), ydot_.get(), IDA_ONE_STEP);
   copy_statistics();
   if (flag < 0) return failure("IDASolve", flag, name);
-  const int n = size();
-  X_next() = view(y_.get()).head(n);
-  V_next() = view(y_.get()).tail(n);
-  A_next() = view(ydot_.get()).tail(n);
-  return integrators::StepResult::accept(t_reached);
+  return accept_state(t_reached, y_.get(), ydot_.get());
 }
 
 void IdaIntegrator::copy_statistics() {

@@ -31,6 +31,15 @@ integrators::StepResult SundialsIntegrator::failure(const char* call, int flag,
   return integrators::StepResult::fail(why);
 }
 
+integrators::StepResult SundialsIntegrator::accept_state(double t_reached, N_Vector y,
+                                                         N_Vector ydot) {
+  const int n = size();
+  X_next() = view(y).head(n);
+  V_next() = view(y).tail(n);
+  A_next() = view(ydot).tail(n);
+  return integrators::StepResult::accept(t_reached);
+}
+
 void SundialsIntegrator::error_handler(int, const char*, const char* function, char* msg,
                                        void* data) {
   auto* self = static_cast<SundialsIntegrator*>(data);

@@ -44,6 +44,10 @@ class SundialsIntegrator : public integrators::Integrator {
   /// StepResult::fail("CVode: CV_ERR_FAILURE (<SUNDIALS' message>)").
   integrators::StepResult failure(const char* call, int flag, FlagNameFunction name_of) const;
 
+  /// Accepts the step the solver took to t_reached: X and Ẋ from the first-order state
+  /// y = (X, Ẋ), Ẍ from the second half of its derivative ydot = (Ẋ, Ẍ).
+  integrators::StepResult accept_state(double t_reached, N_Vector y, N_Vector ydot);
+
   /// Matches CVErrHandlerFn, ARKErrHandlerFn and IDAErrHandlerFn; data is the adapter.
   static void error_handler(int error_code, const char* module, const char* function, char* msg,
                             void* data);

@@ -17,7 +17,7 @@ namespace {
 constexpr double kDuration = 4.5;  // [s]: body.y period ≈ 2 s, x5 near 3.9 s
 
 TEST(DecayAgreement, SecondOrderMethodsMatchCvode) {
-  const DecayRun reference = run_decay_case(decay_overrides(
+  const DecayRun reference = run_decay_case(setting_overrides(
       {"cvode", {{"rtol", 1e-9}, {"atol", 1e-12}, {"max_step", 0.002}}}, 0.0, kDuration));
   ASSERT_TRUE(reference.stable) << reference.reason;
   const double D_ref = reference.decay.decrements.D;
@@ -32,7 +32,7 @@ TEST(DecayAgreement, SecondOrderMethodsMatchCvode) {
       {{"central-difference", {}}, 0.0002},
   };
   for (const auto& [setting, dt] : methods) {
-    const DecayRun run = run_decay_case(decay_overrides(setting, dt, kDuration));
+    const DecayRun run = run_decay_case(setting_overrides(setting, dt, kDuration));
     ASSERT_TRUE(run.stable) << setting_label(setting) << ": " << run.reason;
     EXPECT_NEAR(run.decay.decrements.D, D_ref, 0.02 * D_ref) << setting_label(setting);
   }

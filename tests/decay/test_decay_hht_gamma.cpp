@@ -59,7 +59,7 @@ TEST(HhtAlgorithmicDamping, MatchesTheSmallOmegaFormula) {
 }
 
 DecayRun decay_at(const std::string& method, double gamma, double dt) {
-  return run_decay_case(decay_overrides({method, {{"gamma", gamma}}}, dt, 4.5));
+  return run_decay_case(setting_overrides({method, {{"gamma", gamma}}}, dt, 4.5));
 }
 
 TEST(DecayHhtGamma, CorrectHhtKeepsDWithinAlgorithmicDamping) {
