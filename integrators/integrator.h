@@ -203,7 +203,7 @@ class Integrator {
   system::StateJacobians state_jacobians_;
   Vector rhs_work_;
   SparseMatrix dfdX_, dfdV_;
-  Eigen::SimplicialLDLT<SparseMatrix> mass_solver_;
+  system::MassSolver mass_solver_;
   struct Factorization {
     Eigen::KLU<SparseMatrix> lu;
     int rows = -1;

@@ -64,7 +64,7 @@ class FloorAccelerations {
   const VehicleModel& model_;
   int body_ = -1;
   std::array<FloorPoint, 3> points_;
-  Eigen::SimplicialLDLT<system::SparseMatrix> mass_;
+  system::MassSolver mass_;
   Eigen::VectorXd acceleration_, rhs_;
 };
 

@@ -30,6 +30,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <string>
 
@@ -40,11 +41,16 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 using ConstVectorRef = Eigen::Ref<const Eigen::VectorXd>;
 using VectorRef = Eigen::Ref<Eigen::VectorXd>;
 
+/// The factorisation of M for Ẍ. M is block diagonal in the bodies' coordinates, so the natural
+/// order has no fill beyond the blocks; and without a fill-reducing permutation solve() applies
+/// none in place, which would allocate a mask on every call.
+using MassSolver = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
+
 /// Ẍ = M⁻¹ (f − B Ẋ − K X)   (12), from the force f in `rhs` (overwritten); `mass` a
-/// factorisation of M (Eigen's sparse solver interface). Allocates nothing.
-template <class MassSolver>
-void acceleration_from_force(const SparseMatrix& B, const SparseMatrix& K, const MassSolver& mass,
-                             ConstVectorRef X, ConstVectorRef V, Vector& rhs, VectorRef A) {
+/// factorisation of M. Allocates nothing.
+inline void acceleration_from_force(const SparseMatrix& B, const SparseMatrix& K,
+                                    const MassSolver& mass, ConstVectorRef X, ConstVectorRef V,
+                                    Vector& rhs, VectorRef A) {
   rhs.noalias() -= B * V;
   rhs.noalias() -= K * X;
   A = mass.solve(rhs);

@@ -201,11 +201,7 @@ TEST(ForceReference, NoHeapAllocationPerEvaluation) {
     system.force(0.2, X, V, f);
     system.force(0.2, X2, V, f);
     system.force_jacobians(0.3, X, V, dX, dV);
-#if !defined(__SANITIZE_ADDRESS__)
-    // Under AddressSanitizer channels() allocates once per call (in the floor accelerations'
-    // update; the cause is not found yet). The Release build allocates nothing there.
     system.channels(0.4, X, V, out);
-#endif
     g_counting = false;
     EXPECT_EQ(g_allocations.load(), 0) << creep;
   }
