@@ -33,7 +33,8 @@ void ArkodeIntegrator::do_start() {
   const auto name = ARKStepGetReturnFlagName;
   check(ARKStepSetErrHandlerFn(ark, error_handler, static_cast<SundialsIntegrator*>(this)),
         "ARKStepSetErrHandlerFn", name);
-  check(ARKStepSStolerances(ark, options().rtol, options().atol), "ARKStepSStolerances", name);
+  check(ARKStepSVtolerances(ark, options().rtol, absolute_tolerances().get()),
+        "ARKStepSVtolerances", name);
   check(ARKStepSetUserData(ark, this), "ARKStepSetUserData", name);
   check(ARKStepSetMaxStep(ark, options().max_step), "ARKStepSetMaxStep", name);
   if (!implicit) return;
@@ -90,6 +91,15 @@ long ArkodeIntegrator::solver_steps() const {
   long steps = 0;
   if (memory_.get() != nullptr) ARKStepGetNumSteps(memory_.get(), &steps);
   return steps;
+}
+
+Eigen::VectorXd ArkodeIntegrator::error_weights() {
+  auto weights = make_vector(first_order_size(), context());
+  if (memory_.get() != nullptr) {
+    check(ARKStepGetErrWeights(memory_.get(), weights.get()), "ARKStepGetErrWeights",
+          ARKStepGetReturnFlagName);
+  }
+  return view(weights.get());
 }
 
 }  // namespace railsim::solver

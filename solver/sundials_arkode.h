@@ -27,6 +27,7 @@ class ArkodeIntegrator final : public SundialsIntegrator {
   enum class Kind { kExplicit, kImplicit };
   ArkodeIntegrator(Kind kind, SundialsOptions options);
   long solver_steps() const override;
+  Eigen::VectorXd error_weights() override;
 
  private:
   void do_start() override;

@@ -29,7 +29,8 @@ void CvodeIntegrator::do_start() {
   check(CVodeSetErrHandlerFn(cv, error_handler, static_cast<SundialsIntegrator*>(this)),
         "CVodeSetErrHandlerFn", name);
   check(CVodeInit(cv, first_order_rhs_callback, t0(), y_.get()), "CVodeInit", name);
-  check(CVodeSStolerances(cv, options().rtol, options().atol), "CVodeSStolerances", name);
+  check(CVodeSVtolerances(cv, options().rtol, absolute_tolerances().get()), "CVodeSVtolerances",
+        name);
   check(CVodeSetUserData(cv, this), "CVodeSetUserData", name);
   check(CVodeSetMaxOrd(cv, options().max_order), "CVodeSetMaxOrd", name);
   check(CVodeSetMaxStep(cv, options().max_step), "CVodeSetMaxStep", name);
@@ -77,6 +78,15 @@ long CvodeIntegrator::solver_steps() const {
   long steps = 0;
   if (memory_.get() != nullptr) CVodeGetNumSteps(memory_.get(), &steps);
   return steps;
+}
+
+Eigen::VectorXd CvodeIntegrator::error_weights() {
+  auto weights = make_vector(first_order_size(), context());
+  if (memory_.get() != nullptr) {
+    check(CVodeGetErrWeights(memory_.get(), weights.get()), "CVodeGetErrWeights",
+          CVodeGetReturnFlagName);
+  }
+  return view(weights.get());
 }
 
 }  // namespace railsim::solver

@@ -25,6 +25,7 @@ class CvodeIntegrator final : public SundialsIntegrator {
  public:
   explicit CvodeIntegrator(SundialsOptions options);
   long solver_steps() const override;
+  Eigen::VectorXd error_weights() override;
 
  private:
   void do_start() override;

@@ -90,8 +90,12 @@ inline Eigen::Map<Eigen::VectorXd> view(N_Vector v) {
 /// rtol, atol, max_step and max_order of every adaptive SUNDIALS method (registry rows in
 /// sundials_methods.cpp).
 struct SundialsOptions {
-  double rtol = 1e-6;     ///< relative tolerance
-  double atol = 1e-8;     ///< absolute tolerance, in the units of X and Ẋ
+  double rtol = 1e-6;  ///< relative tolerance
+  double atol = 1e-8;  ///< absolute tolerance of X and z, in their units [m, rad]
+  /// The absolute tolerance of Ẋ is atol_velocity_factor · atol [m/s, rad/s]: a rate scale
+  /// [1/s] that turns a displacement tolerance into a velocity tolerance (1: the same number
+  /// for both, as SUNDIALS' scalar tolerances).
+  double atol_velocity_factor = 1.0;
   double max_step = 0.0;  ///< largest step [s]; 0 = unlimited
   int max_order = 5;      ///< CVODE / IDA only: highest BDF order (1–5)
 };

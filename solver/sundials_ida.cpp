@@ -34,7 +34,7 @@ void IdaIntegrator::do_start() {
   check(IDASetErrHandlerFn(ida, error_handler, static_cast<SundialsIntegrator*>(this)),
         "IDASetErrHandlerFn", name);
   check(IDAInit(ida, residual, t0(), y_.get(), ydot_.get()), "IDAInit", name);
-  check(IDASStolerances(ida, options().rtol, options().atol), "IDASStolerances", name);
+  check(IDASVtolerances(ida, options().rtol, absolute_tolerances().get()), "IDASVtolerances", name);
   check(IDASetUserData(ida, this), "IDASetUserData", name);
   check(IDASetMaxOrd(ida, options().max_order), "IDASetMaxOrd", name);
   check(IDASetMaxStep(ida, options().max_step), "IDASetMaxStep", name);
@@ -115,6 +115,14 @@ int IdaIntegrator::jacobian(double t, double c_j, N_Vector y, N_Vector, N_Vector
     adapter.jacobian_at(t, y, c_j, J);
     return 0;
   });
+}
+
+Eigen::VectorXd IdaIntegrator::error_weights() {
+  auto weights = make_vector(first_order_size(), context());
+  if (memory_.get() != nullptr) {
+    check(IDAGetErrWeights(memory_.get(), weights.get()), "IDAGetErrWeights", IDAGetReturnFlagName);
+  }
+  return view(weights.get());
 }
 
 }  // namespace railsim::solver

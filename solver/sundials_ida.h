@@ -28,6 +28,7 @@ class IdaIntegrator final : public SundialsIntegrator {
  public:
   explicit IdaIntegrator(SundialsOptions options);
   long solver_steps() const override;
+  Eigen::VectorXd error_weights() override;
 
  private:
   void do_start() override;

@@ -39,6 +39,14 @@ std::string cause_of(const std::string& flag) {
 SundialsIntegrator::SundialsIntegrator(std::string name, SundialsOptions options)
     : Integrator(std::move(name), 0.0), options_(options) {}
 
+VectorHandle SundialsIntegrator::absolute_tolerances() {
+  auto tolerances = make_vector(first_order_size(), context());
+  auto a = view(tolerances.get());
+  a.setConstant(options_.atol);
+  a.segment(size(), size()).setConstant(options_.atol_velocity_factor * options_.atol);
+  return tolerances;
+}
+
 std::optional<integrators::StepResult> SundialsIntegrator::max_step_below_floor() const {
   const double floor = step_floor(time());
   if (options_.max_step == 0.0 || options_.max_step >= floor) return std::nullopt;

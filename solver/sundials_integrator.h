@@ -43,6 +43,10 @@ class SundialsIntegrator : public integrators::Integrator {
   const SundialsOptions& options() const { return options_; }
   /// The solver's own count of steps taken since start().
   virtual long solver_steps() const = 0;
+  /// The solver's error weights W_i = 1/(rtol |y_i| + atol_i) of y = (X, Ẋ, z), set from the
+  /// state at the start of its last step (…GetErrWeights); the local error test is
+  /// ‖W · error‖_rms ≤ 1. For diagnosis: which component limits the step.
+  virtual Eigen::VectorXd error_weights() = 0;
 
  protected:
   SundialsIntegrator(std::string name, SundialsOptions options);
@@ -64,6 +68,9 @@ class SundialsIntegrator : public integrators::Integrator {
 
   /// 2n + m: the length of y = (X, Ẋ, z).
   int first_order_size() const { return 2 * size() + state_count(); }
+  /// The absolute tolerances of y = (X, Ẋ, z): atol for X and z, atol_velocity_factor · atol
+  /// for Ẋ (SundialsOptions). The solvers copy it (…SVtolerances).
+  VectorHandle absolute_tolerances();
   /// Fills jacobian_ at y = (X, Ẋ, z) (c_j: IDA's coefficient) and copies it into J.
   void jacobian_at(double t, N_Vector y, double c_j, SUNMatrix J);
 

@@ -14,12 +14,16 @@ using integrators::Parameters;
 using integrators::ParameterSpec;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// Default rate scale of the velocity tolerance [1/s] (see SundialsOptions).
+constexpr double kAtolVelocityFactor = 1.0;
 
 std::vector<ParameterSpec> tolerance_parameters(bool with_order) {
   std::vector<ParameterSpec> specs{
       {"rtol", 1e-6, 0.0, 1.0, false, false, "relative tolerance", false},
-      {"atol", 1e-8, 0.0, kInfinity, false, false, "absolute tolerance, in the units of X and Xdot",
-       false},
+      {"atol", 1e-8, 0.0, kInfinity, false, false,
+       "absolute tolerance of X (and of internal element states) [m, rad]", false},
+      {"atol_velocity_factor", kAtolVelocityFactor, 0.0, kInfinity, false, false,
+       "absolute tolerance of Xdot = atol_velocity_factor * atol [1/s]; 1: atol for both", false},
       {"max_step", 0.0, 0.0, kInfinity, true, false, "largest step [s]; 0 = unlimited", false},
   };
   if (with_order) {
@@ -33,6 +37,7 @@ SundialsOptions options_from(const Parameters& p) {
   SundialsOptions o;
   o.rtol = p.at("rtol");
   o.atol = p.at("atol");
+  o.atol_velocity_factor = p.at("atol_velocity_factor");
   o.max_step = p.at("max_step");
   if (p.count("max_order") != 0) o.max_order = static_cast<int>(p.at("max_order"));
   return o;
