@@ -25,16 +25,20 @@ using nlohmann::json;
 constexpr double kRunLimit_s = 3600.0;  ///< wall-time bound of one child run
 
 /// The README's main job (its arguments after the program).
-std::vector<std::string> main_job(const fs::path& out) {
-  return {"run",       contact::data_path("cases/track_3km.json"), "--method", "cvode", "--out",
-          out.string()};
+std::vector<std::string> main_job(const fs::path& out, const std::vector<std::string>& settings) {
+  std::vector<std::string> args = {"run",      contact::data_path("cases/track_3km.json"),
+                                   "--method", "cvode",
+                                   "--out",    out.string()};
+  for (const std::string& set : settings) args.insert(args.end(), {"--set", set});
+  return args;
 }
 
-/// The reference of the gate: direct FASTSIM, cvode at rtol 1e-9, atol 1e-12.
-std::vector<std::string> reference_job(const fs::path& out) {
-  std::vector<std::string> args = main_job(out);
-  for (const char* set :
-       {"contact.creep_model=fastsim", "integrator.rtol=1e-9", "integrator.atol=1e-12"}) {
+/// The reference of the gate: direct FASTSIM, cvode at rtol 1e-9, atol 1e-12 for X and Ẋ.
+std::vector<std::string> reference_job(const fs::path& out,
+                                       const std::vector<std::string>& settings) {
+  std::vector<std::string> args = main_job(out, settings);
+  for (const char* set : {"contact.creep_model=fastsim", "integrator.rtol=1e-9",
+                          "integrator.atol=1e-12", "integrator.atol_velocity_factor=1"}) {
     args.insert(args.end(), {"--set", set});
   }
   return args;
@@ -138,14 +142,15 @@ struct Part {
 
 /// Self time by part of one main-job run under perf record; empty (and `note` says why) when
 /// perf is not on PATH or cannot sample.
-std::vector<Part> cost_by_part(const std::string& program, const fs::path& dir, std::string& note) {
+std::vector<Part> cost_by_part(const std::string& program, const fs::path& dir,
+                               const std::vector<std::string>& settings, std::string& note) {
   if (std::system("command -v perf > /dev/null 2>&1") != 0) {
     note = "perf is not on PATH (Debian: linux-perf): no cost breakdown";
     return {};
   }
   const fs::path data = dir / "perf.data";
   try {
-    run_job(program, main_job(dir / "profiled"), dir / "profiled",
+    run_job(program, main_job(dir / "profiled", settings), dir / "profiled",
             {"/usr/bin/env", "perf", "record", "-q", "-F", "999", "-o", data.string(), "--"});
   } catch (const std::exception& e) {
     note = std::string("perf record failed: ") + e.what();
@@ -195,16 +200,16 @@ SuiteOutput run_target_suite(const TargetSuiteOptions& options) {
   std::vector<double> walls;
   Run last;
   for (int i = 0; i < options.runs; ++i) {
-    last = run_job(options.program, main_job(dir / "main"), dir / "main");
+    last = run_job(options.program, main_job(dir / "main", options.settings), dir / "main");
     walls.push_back(last.wall_s);
   }
   const fs::path main_csv = dir / "main.csv";
   fs::rename(dir / "main" / "timeseries.csv", main_csv);
-  const Run reference =
-      run_job(options.program, reference_job(dir / "reference"), dir / "reference");
+  const Run reference = run_job(options.program, reference_job(dir / "reference", options.settings),
+                                dir / "reference");
   const std::vector<GateRow> rows = gate(main_csv, dir / "reference" / "timeseries.csv");
   std::string note;
-  const std::vector<Part> parts = cost_by_part(options.program, dir, note);
+  const std::vector<Part> parts = cost_by_part(options.program, dir, options.settings, note);
   fs::remove_all(dir);
 
   const double wall = median(walls);
@@ -215,9 +220,13 @@ SuiteOutput run_target_suite(const TargetSuiteOptions& options) {
 
   std::ostringstream md, csv;
   char line[256];
+  std::string with;
+  for (const std::string& set : options.settings) with += " --set " + set;
   md << "Machine: " << machine_description() << ". The README's main job (`railsim run "
-     << "cases/track_3km.json --method cvode`), a fresh process timed from outside, median of "
-     << options.runs << "; the gate against direct FASTSIM with cvode at rtol 1e-9, atol 1e-12.\n\n"
+     << "cases/track_3km.json --method cvode" << with
+     << "`), a fresh process timed from outside, median of " << options.runs
+     << "; the gate against direct FASTSIM with cvode at rtol 1e-9, atol 1e-12"
+     << (with.empty() ? "" : ", with the same settings before those") << ".\n\n"
      << "| wall [s] | real-time factor | simulated [s] | steps | force evals | Jacobians | "
         "factorisations | gate: largest | channel | gate |\n"
      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
@@ -265,6 +274,7 @@ SuiteOutput run_target_suite(const TargetSuiteOptions& options) {
   out.markdown = md.str();
   out.csv = csv.str();
   out.json = {{"suite", "target"},
+              {"settings", options.settings},
               {"wall_s", wall},
               {"wall_runs_s", walls},
               {"real_time_factor", simulated / wall},

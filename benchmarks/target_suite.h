@@ -8,7 +8,9 @@
 //    run's steps, force evaluations, Jacobians and factorisations from its summary.json.
 // 2. The reference: the same case with direct FASTSIM at its default grid and cvode at
 //    rtol 1e-9, atol 1e-12 (--set contact.creep_model=fastsim --set integrator.rtol=1e-9
-//    --set integrator.atol=1e-12), run once.
+//    --set integrator.atol=1e-12 --set integrator.atol_velocity_factor=1), run once. Settings of
+//    TargetSuiteOptions go to both runs (the reference's own three after them), so a candidate
+//    default is gated against the tight reference of the same model.
 // 3. The gate: for each of body.y, body.roll, ws{k}.y, ws{k}.yaw, ws{k}.{l,r}.Y, ws{k}.{l,r}.Q,
 //    ws{k}.SY, the largest difference between the main job and the reference over the run
 //    (solver/compare.h, the main job resampled onto the reference's times) over the reference
@@ -21,6 +23,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "benchmarks/oscillator_suite.h"
 
@@ -30,6 +33,9 @@ struct TargetSuiteOptions {
   std::string program;  ///< the railsim executable
   int runs = 5;         ///< timed runs of the main job (median)
   double gate = 0.01;   ///< largest allowed difference / reference peak
+  /// Case overrides (--set PATH=VALUE) given to the main job and, before its own, to the
+  /// reference: a candidate default measured against the reference of the same model.
+  std::vector<std::string> settings;
 };
 
 SuiteOutput run_target_suite(const TargetSuiteOptions& options);

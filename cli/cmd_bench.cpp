@@ -19,8 +19,11 @@
 #include "benchmarks/train_suite.h"
 #include "benchmarks/work_precision_suite.h"
 #include "cli/commands.h"
+#include "contact/data_path.h"
+#include "solver/case_file.h"
 #include "solver/plot.h"
 #include "solver/result_folder.h"
+#include "solver/simulation.h"
 
 namespace railsim::cli {
 namespace {
@@ -115,10 +118,12 @@ int run_sweep(const std::string& out_dir) {
   return emit_suite(out_dir, "sweep", "Sweep on MPI ranks", benchmarks::run_sweep_suite({program}));
 }
 
-int run_target(const std::string& out_dir) {
-  const std::string program = std::filesystem::read_symlink("/proc/self/exe").string();
+int run_target(const std::string& out_dir, const std::vector<std::string>& settings) {
+  benchmarks::TargetSuiteOptions options;
+  options.program = std::filesystem::read_symlink("/proc/self/exe").string();
+  options.settings = settings;
   return emit_suite(out_dir, "target", "The main job against the target",
-                    benchmarks::run_target_suite({program}));
+                    benchmarks::run_target_suite(options));
 }
 
 // Other suites (chain, contact, decay, stability, …) add a row here.
@@ -148,7 +153,7 @@ const std::vector<Suite>& suites() {
       {"target",
        "the README's main job (median of 5 fresh processes) against the target: real-time "
        "factor, counts, the accuracy gate against a tight reference, the cost by part (perf)",
-       run_target},
+       [](const std::string& out_dir) { return run_target(out_dir, {}); }},
   };
   return list;
 }
@@ -158,11 +163,15 @@ const std::vector<Suite>& suites() {
 const CommandSpec& bench_command_spec() {
   static const CommandSpec spec{
       "bench",
-      "[--suite NAME] [--out DIR]",
+      "[--suite NAME] [--set PATH=VALUE]... [--out DIR]",
       "the integrator benchmark suites: Markdown on stdout, Markdown, CSV and JSON files",
       {{"suite", "NAME",
         "one suite (default: all): oscillators, decay, stability, work-precision, speed, "
         "chain, contact, train, sweep, target, all"},
+       {"set", "PATH=VALUE",
+        "--suite target only: a case override for the main job and its reference "
+        "(a candidate default, gated against the reference of the same model)",
+        true},
        {"out", "DIR",
         "folder for NAME.md, NAME.csv, NAME.json and figures: a new folder, an empty one or "
         "one holding only railsim results (marked by .railsim-results)"}},
@@ -183,6 +192,15 @@ int bench_command_run(const ParsedArgs& args) {
     for (const auto& s : suites()) msg << ' ' << s.name;
     throw std::invalid_argument(msg.str());
   }
+  const std::vector<std::string> settings = args.all("set");
+  if (!settings.empty() && (chosen.size() != 1 || std::string(chosen.front()->name) != "target")) {
+    throw std::invalid_argument("--set: applies to --suite target only");
+  }
+  if (!settings.empty()) {  // the main job's case with them, built: bad input is refused here
+    solver::CaseOverrides overrides;
+    overrides.sets = settings;
+    solver::Simulation(solver::load_case(contact::data_path("cases/track_3km.json"), overrides));
+  }
   std::string out_dir = args.get("out").value_or("");
   if (!out_dir.empty()) {  // a folder of railsim results only (solver/result_folder.h)
     const std::filesystem::path dir = solver::normalised_output_path(out_dir);
@@ -191,7 +209,9 @@ int bench_command_run(const ParsedArgs& args) {
     out_dir = dir.string();
   }
   int status = 0;
-  for (const auto* s : chosen) status = std::max(status, s->run(out_dir));
+  for (const auto* s : chosen) {
+    status = std::max(status, settings.empty() ? s->run(out_dir) : run_target(out_dir, settings));
+  }
   return status;
 }
 

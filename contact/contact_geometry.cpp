@@ -34,24 +34,6 @@ constexpr double kJumpFactor = 3.0;
 constexpr double kJumpFloor = 1.0;
 constexpr double kKinkFloor = 0.1;
 
-void pack(const GeometryPoint& p, double* f) {
-  f[0] = p.roll;
-  f[1] = p.lift;
-  for (std::size_t j = 0; j < kWheelCount; ++j) {
-    f[2 + j] = p.left.*kWheelFields[j];
-    f[2 + kWheelCount + j] = p.right.*kWheelFields[j];
-  }
-}
-
-void unpack(const double* f, GeometryPoint& p) {
-  p.roll = f[0];
-  p.lift = f[1];
-  for (std::size_t j = 0; j < kWheelCount; ++j) {
-    p.left.*kWheelFields[j] = f[2 + j];
-    p.right.*kWheelFields[j] = f[2 + kWheelCount + j];
-  }
-}
-
 // Marks interval i when either wheel's contact point (wheel_profile_lateral) jumps across it.
 std::vector<char> jump_intervals(const std::vector<GeometryPoint>& pts, double dy) {
   const std::size_t n = pts.size();
@@ -95,6 +77,24 @@ std::vector<char> kink_nodes(const std::vector<GeometryPoint>& pts, const std::v
 }
 
 }  // namespace
+
+void ContactGeometryTable::pack(const GeometryPoint& p, double* f) {
+  f[0] = p.roll;
+  f[1] = p.lift;
+  for (std::size_t j = 0; j < kWheelCount; ++j) {
+    f[2 + j] = p.left.*kWheelFields[j];
+    f[2 + kWheelCount + j] = p.right.*kWheelFields[j];
+  }
+}
+
+void ContactGeometryTable::unpack(const double* f, GeometryPoint& p) {
+  p.roll = f[0];
+  p.lift = f[1];
+  for (std::size_t j = 0; j < kWheelCount; ++j) {
+    p.left.*kWheelFields[j] = f[2 + j];
+    p.right.*kWheelFields[j] = f[2 + kWheelCount + j];
+  }
+}
 
 ContactGeometryTable ContactGeometryTable::build(const Profile& wheel, const Profile& rail,
                                                  const WheelsetTrackGeometry& geometry,

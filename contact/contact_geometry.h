@@ -103,6 +103,10 @@ class ContactGeometryTable {
 
   /// The quantities interpolated: roll, lift and both wheels' contacts.
   static constexpr std::size_t kFields = 2 + 2 * 10;
+  /// Those kFields quantities of `p` into `f` (roll, lift, left wheel, right wheel), and back
+  /// (unpack leaves p.y alone).
+  static void pack(const GeometryPoint& p, double* f);
+  static void unpack(const double* f, GeometryPoint& p);
 
  private:
   GeometryPoint interpolate(double y, GeometryPoint* slope) const;

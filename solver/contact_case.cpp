@@ -6,6 +6,7 @@
 
 #include "contact/cone_geometry.h"
 #include "contact/creep_force.h"
+#include "contact/jump_regularisation.h"
 #include "contact/linear_fixed_creep.h"
 #include "contact/profile.h"
 #include "contact/profile_coverage.h"
@@ -61,10 +62,25 @@ void read_coefficients(const JsonSection& f, ContactSettings& c) {
 }  // namespace
 
 void read_contact(const JsonSection& s, bool base, ContactSettings& c) {
-  s.only_keys({"wheel_profile", "rail_profile", "gauge", "gauge_depth", "flange_back",
-               "nominal_radius", "rail_inclination", "rail_profile_inclination",
-               "taping_line_offset", "table_y_max", "table_dy", "youngs_modulus", "poisson", "mu",
-               "kalker_reduction", "creep_model", "rolling_radius", "geometry",
+  s.only_keys({"wheel_profile",
+               "rail_profile",
+               "gauge",
+               "gauge_depth",
+               "flange_back",
+               "nominal_radius",
+               "rail_inclination",
+               "rail_profile_inclination",
+               "taping_line_offset",
+               "table_y_max",
+               "table_dy",
+               "jump_smoothing",
+               "youngs_modulus",
+               "poisson",
+               "mu",
+               "kalker_reduction",
+               "creep_model",
+               "rolling_radius",
+               "geometry",
                "creep_coefficients"});
   // A number: required in the base section when `required`, else only where given.
   const auto number = [&](const char* key, double& field, double min, double max, const char* unit,
@@ -87,6 +103,7 @@ void read_contact(const JsonSection& s, bool base, ContactSettings& c) {
   number("taping_line_offset", tg.taping_line_offset, 0.03, 0.12, "m", false);
   number("table_y_max", c.table_y_max, 0.005, 0.03, "m", false);
   number("table_dy", c.table_dy, 1e-6, 1e-3, "m", false);
+  number("jump_smoothing", c.jump_smoothing, 0.0, contact::kMaxJumpSmoothing, "m", false);
   number("youngs_modulus", c.youngs_modulus, 1e9, 1e12, "Pa", false);
   number("poisson", c.poisson, 0.0, 0.5, "", false);
   number("mu", c.mu, 0.0, 1.0, "", true);
@@ -129,7 +146,7 @@ model::WheelsetContact ContactBuilder::build(const ContactSettings& c, const Jso
         << c.rail_profile << '\n'
         << g.gauge << ' ' << g.gauge_depth << ' ' << g.flange_back << ' ' << g.nominal_radius << ' '
         << g.rail_inclination << ' ' << g.rail_profile_inclination << ' ' << g.taping_line_offset
-        << ' ' << c.table_y_max << ' ' << c.table_dy;
+        << ' ' << c.table_y_max << ' ' << c.table_dy << ' ' << c.jump_smoothing;
     w.files = {c.wheel_profile, c.rail_profile};
   }
   if (c.creep_model == "linear_fixed" && !c.has_coefficients) {
@@ -147,11 +164,12 @@ model::WheelsetContact ContactBuilder::build(const ContactSettings& c, const Jso
       const contact::Profile wheel = contact::Profile::read(c.wheel_profile);
       const contact::Profile rail = contact::Profile::read(c.rail_profile);
       contact::check_profile_coverage(wheel, rail, c.track_geometry);
-      table = std::make_shared<const contact::ContactGeometryTable>(
+      table = std::make_shared<const contact::ContactGeometryTable>(contact::regularise_jumps(
           c.table_y_max > 0.0 ? contact::ContactGeometryTable::build(wheel, rail, c.track_geometry,
                                                                      c.table_y_max, c.table_dy)
                               : contact::ContactGeometryTable::build_to_flange_tip(
-                                    wheel, rail, c.track_geometry, c.table_dy));
+                                    wheel, rail, c.track_geometry, c.table_dy),
+          c.jump_smoothing));
     }
   }
   w.table = table;

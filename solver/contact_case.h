@@ -20,6 +20,9 @@ struct ContactSettings {
   /// Half range of the profile table [m]; 0: to the flange tip (build_to_flange_tip).
   double table_y_max = 0.0;
   double table_dy = 0.0001;  ///< step of the table [m]
+  /// Standard deviation of the average across contact-point jumps [m]; 0: the rigid jumps
+  /// (contact/jump_regularisation.h).
+  double jump_smoothing = 0.0;
   double youngs_modulus = 2.1e11, poisson = 0.28, mu = 0.4, kalker_reduction = 1.0;
   std::string creep_model = "fastsim";
   model::RollingRadiusChoice rolling_radius = model::RollingRadiusChoice::kMean;
