@@ -94,12 +94,8 @@ long ArkodeIntegrator::solver_steps() const {
 }
 
 Eigen::VectorXd ArkodeIntegrator::error_weights() {
-  auto weights = make_vector(first_order_size(), context());
-  if (memory_.get() != nullptr) {
-    check(ARKStepGetErrWeights(memory_.get(), weights.get()), "ARKStepGetErrWeights",
-          ARKStepGetReturnFlagName);
-  }
-  return view(weights.get());
+  return read_error_weights(memory_.get(), ARKStepGetErrWeights, "ARKStepGetErrWeights",
+                            ARKStepGetReturnFlagName);
 }
 
 }  // namespace railsim::solver

@@ -81,12 +81,8 @@ long CvodeIntegrator::solver_steps() const {
 }
 
 Eigen::VectorXd CvodeIntegrator::error_weights() {
-  auto weights = make_vector(first_order_size(), context());
-  if (memory_.get() != nullptr) {
-    check(CVodeGetErrWeights(memory_.get(), weights.get()), "CVodeGetErrWeights",
-          CVodeGetReturnFlagName);
-  }
-  return view(weights.get());
+  return read_error_weights(memory_.get(), CVodeGetErrWeights, "CVodeGetErrWeights",
+                            CVodeGetReturnFlagName);
 }
 
 }  // namespace railsim::solver

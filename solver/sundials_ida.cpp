@@ -118,11 +118,8 @@ int IdaIntegrator::jacobian(double t, double c_j, N_Vector y, N_Vector, N_Vector
 }
 
 Eigen::VectorXd IdaIntegrator::error_weights() {
-  auto weights = make_vector(first_order_size(), context());
-  if (memory_.get() != nullptr) {
-    check(IDAGetErrWeights(memory_.get(), weights.get()), "IDAGetErrWeights", IDAGetReturnFlagName);
-  }
-  return view(weights.get());
+  return read_error_weights(memory_.get(), IDAGetErrWeights, "IDAGetErrWeights",
+                            IDAGetReturnFlagName);
 }
 
 }  // namespace railsim::solver

@@ -47,6 +47,13 @@ VectorHandle SundialsIntegrator::absolute_tolerances() {
   return tolerances;
 }
 
+Eigen::VectorXd SundialsIntegrator::read_error_weights(void* memory, GetWeightsFunction get,
+                                                       const char* call, FlagNameFunction name_of) {
+  auto weights = make_vector(first_order_size(), context());
+  if (memory != nullptr) check(get(memory, weights.get()), call, name_of);
+  return view(weights.get());
+}
+
 std::optional<integrators::StepResult> SundialsIntegrator::max_step_below_floor() const {
   const double floor = step_floor(time());
   if (options_.max_step == 0.0 || options_.max_step >= floor) return std::nullopt;

@@ -71,6 +71,11 @@ class SundialsIntegrator : public integrators::Integrator {
   /// The absolute tolerances of y = (X, Ẋ, z): atol for X and z, atol_velocity_factor · atol
   /// for Ẋ (SundialsOptions). The solvers copy it (…SVtolerances).
   VectorHandle absolute_tolerances();
+  /// error_weights() of a solver: `get` is CVodeGetErrWeights, ARKStepGetErrWeights or
+  /// IDAGetErrWeights, `memory` its memory (null: before start, all zero).
+  using GetWeightsFunction = int (*)(void*, N_Vector);
+  Eigen::VectorXd read_error_weights(void* memory, GetWeightsFunction get, const char* call,
+                                     FlagNameFunction name_of);
   /// Fills jacobian_ at y = (X, Ẋ, z) (c_j: IDA's coefficient) and copies it into J.
   void jacobian_at(double t, N_Vector y, double c_j, SUNMatrix J);
 
