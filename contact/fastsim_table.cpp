@@ -33,6 +33,44 @@ bool FastsimTable::tabulated(const ContactPatch& p) const {
   return ratio >= table_->axes.ratio_min && ratio <= table_->axes.ratio_max;
 }
 
+namespace {
+
+// The nodes lower−1 … lower+2 of one axis and their weights at fraction t of cell `lower`.
+struct AxisWeights {
+  int index[4];
+  double weight[4];
+};
+
+// Linear: only nodes lower and lower+1 weigh.
+AxisWeights linear_weights(double t, int lower) {
+  return {{lower, lower, lower + 1, lower + 1}, {0.0, 1.0 - t, t, 0.0}};
+}
+
+// Catmull–Rom (cubic Hermite with central-difference slopes; C1 across nodes). At an end of
+// the axis the missing node is the linear extrapolation of the two beside it, so the weights
+// move onto those two and a straight line is still reproduced.
+AxisWeights catmull_rom_weights(double t, int lower, int nodes) {
+  const double t2 = t * t, t3 = t2 * t;
+  AxisWeights a{{lower - 1, lower, lower + 1, lower + 2},
+                {0.5 * (-t3 + 2.0 * t2 - t), 0.5 * (3.0 * t3 - 5.0 * t2 + 2.0),
+                 0.5 * (-3.0 * t3 + 4.0 * t2 + t), 0.5 * (t3 - t2)}};
+  if (a.index[0] < 0) {  // v(−1) = 2 v(0) − v(1)
+    a.weight[1] += 2.0 * a.weight[0];
+    a.weight[2] -= a.weight[0];
+    a.weight[0] = 0.0;
+    a.index[0] = lower;
+  }
+  if (a.index[3] > nodes - 1) {  // v(n) = 2 v(n−1) − v(n−2)
+    a.weight[2] += 2.0 * a.weight[3];
+    a.weight[1] -= a.weight[3];
+    a.weight[3] = 0.0;
+    a.index[3] = lower + 1;
+  }
+  return a;
+}
+
+}  // namespace
+
 NormalisedForces interpolate_fastsim_table(const FastsimTableData& table,
                                            const NormalisedCreep& input) {
   const FastsimTableAxes& axes = table.axes;
@@ -42,28 +80,31 @@ NormalisedForces interpolate_fastsim_table(const FastsimTableData& table,
   const double coordinate[4] = {g.ratio, g.magnitude, g.direction, g.spin};
   const int nodes[4] = {axes.ratio_nodes, axes.magnitude_nodes, axes.direction_nodes,
                         axes.spin_nodes};
-  int lower[4];
-  double fraction[4];
+  constexpr int kMagnitude = 1;  // the axis along which the force bends into saturation
+  AxisWeights axis[4];
   for (int d = 0; d < 4; ++d) {
     const double c = std::clamp(coordinate[d], 0.0, nodes[d] - 1.0);
-    lower[d] = std::min(static_cast<int>(c), nodes[d] - 2);
-    fraction[d] = c - lower[d];
+    const int lower = std::min(static_cast<int>(c), nodes[d] - 2);
+    axis[d] = d == kMagnitude ? catmull_rom_weights(c - lower, lower, nodes[d])
+                              : linear_weights(c - lower, lower);
   }
-  const std::size_t stride_ratio = table.offset(1, 0, 0, 0);
-  const std::size_t stride_magnitude = table.offset(0, 1, 0, 0);
-  const std::size_t stride_direction = table.offset(0, 0, 1, 0);
-  const float* base = table.data() + table.offset(lower[0], lower[1], lower[2], lower[3]);
-  // The 8 corners in (ratio, magnitude, direction); along spin the two nodes are adjacent.
-  const double w_spin[2] = {1.0 - fraction[3], fraction[3]};
+  const float* data = table.data();
   double sum[3] = {0.0, 0.0, 0.0};
-  for (int i = 0; i < 2; ++i) {
-    const double w_i = i == 0 ? 1.0 - fraction[0] : fraction[0];
-    for (int j = 0; j < 2; ++j) {
-      const double w_ij = w_i * (j == 0 ? 1.0 - fraction[1] : fraction[1]);
-      for (int k = 0; k < 2; ++k) {
-        const double w_ijk = w_ij * (k == 0 ? 1.0 - fraction[2] : fraction[2]);
-        const float* v = base + i * stride_ratio + j * stride_magnitude + k * stride_direction;
-        for (int c = 0; c < 3; ++c) sum[c] += w_ijk * (w_spin[0] * v[c] + w_spin[1] * v[3 + c]);
+  for (int i = 0; i < 4; ++i) {
+    if (axis[0].weight[i] == 0.0) continue;
+    for (int j = 0; j < 4; ++j) {
+      if (axis[1].weight[j] == 0.0) continue;
+      const double w_ij = axis[0].weight[i] * axis[1].weight[j];
+      for (int k = 0; k < 4; ++k) {
+        if (axis[2].weight[k] == 0.0) continue;
+        const double w_ijk = w_ij * axis[2].weight[k];
+        const float* v =
+            data + table.offset(axis[0].index[i], axis[1].index[j], axis[2].index[k], 0);
+        for (int l = 1; l < 3; ++l) {  // along spin: linear, nodes index[1] and index[2]
+          const double w = w_ijk * axis[3].weight[l];
+          const float* node = v + 3 * static_cast<std::size_t>(axis[3].index[l]);
+          for (int c = 0; c < 3; ++c) sum[c] += w * node[c];
+        }
       }
     }
   }

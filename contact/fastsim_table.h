@@ -5,15 +5,20 @@
 // to four dimensionless inputs (a/b, ux, uy, us; contact/fastsim_normalised.h), folded by its
 // symmetries and mapped onto bounded coordinates (contact/fastsim_table_axes.h). The values
 // (contact/fastsim_table_data.h) are generated at build time and read once per process.
-// Interpolation is multilinear over the 16 surrounding nodes.
+// Interpolation is cubic (Catmull–Rom, C1) along the creepage magnitude, where the force bends
+// from the linear slope into saturation, and linear along a/b, direction and spin: 32 nodes.
+// (Multilinear over 16 nodes, as before, left a slope jump at every magnitude node; on the
+// 3 km case with the regularised contact it failed issue #14's gate at 1.18 %, this passes at
+// 0.74 %, benchmarks/README.md.)
 //
 // Accuracy against direct FASTSIM (tests/contact_creep/fastsim_table_test.cpp, 20 000 random
-// inputs spread over the table's coordinates, a/b 0.2 … 6): median error 3.5e-4 μN, 99 %
-// below 3.5e-3 μN, largest 0.018 μN in Fx, Fy and 0.008 μN ℓ in Mz (ℓ = a^{1/3} b^{2/3}). A
-// bound of 2e-3 μN everywhere is not reached: FASTSIM's force has near-kinks (the onset of
-// sliding under spin, its own 24 × 24 grid) that multilinear interpolation smears over a
-// cell. In the linear range (|u| ≤ 1e-3) the error is ≤ 0.12 % of the linear terms. Its cost
-// against direct FASTSIM is measured by `railsim bench --suite contact` (benchmarks/README.md).
+// inputs spread over the table's coordinates, a/b 0.2 … 6): median error 3.4e-4 μN, 99 %
+// below 2.9e-3 μN, largest 0.013 μN in Fx, Fy and 0.008 μN ℓ in Mz (ℓ = a^{1/3} b^{2/3})
+// (multilinear: 3.5e-4, 3.5e-3, 0.018, 0.008). A bound of 2e-3 μN everywhere is not reached:
+// FASTSIM's force has near-kinks (the onset of sliding under spin, its own 24 × 24 grid) that
+// the interpolation smears over a cell. In the linear range (|u| ≤ 1e-3) the error is ≤ 0.12 %
+// of the linear terms. Its cost against direct FASTSIM is measured by
+// `railsim bench --suite contact` (benchmarks/README.md).
 //
 // Outside the table — a/b outside [0.2, 6], a FASTSIM grid other than the table's, μ = 0,
 // non-finite creepages — the model evaluates FASTSIM directly: it never extrapolates.
@@ -50,7 +55,7 @@ class FastsimTable final : public CreepForceModel {
   const FastsimTableData* table_ = nullptr;
 };
 
-/// Multilinear interpolation in `table` (any axes); a/b must lie inside its range.
+/// The interpolation above in `table` (any axes); a/b must lie inside its range.
 NormalisedForces interpolate_fastsim_table(const FastsimTableData& table,
                                            const NormalisedCreep& input);
 

@@ -122,14 +122,17 @@ TEST(FastsimTable, FileMatchesRegeneratedNodes) {
   }
 }
 
-// What the table reaches over the domain (measured with a margin; see the test below).
-constexpr double kFastsimTableMaxForceError = 0.025;   // |ΔFx|, |ΔFy| over μN
+// What the table reaches over the domain (measured with a margin; see the test below). The
+// force bound and the 99th percentile are below what multilinear interpolation reached (0.0175
+// and 3.5e-3): they fail if the cubic interpolation along the magnitude is lost.
+constexpr double kFastsimTableMaxForceError = 0.015;   // |ΔFx|, |ΔFy| over μN
 constexpr double kFastsimTableMaxMomentError = 0.012;  // |ΔMz| over μN a^⅓ b^⅔
+constexpr double kFastsimTable99PercentError = 3.2e-3;
 
 TEST(FastsimTable, AgreesWithDirectFastsimOverTheDomain) {
   // The brief's target is 2e-3 μN; FASTSIM's force has near-kinks (onset of sliding under
-  // spin, its own 24 × 24 grid) that multilinear interpolation cannot follow at this table
-  // size. These bounds are what the table reaches (fastsim_table.h), with a margin.
+  // spin, its own 24 × 24 grid) that the interpolation cannot follow at this table size. These
+  // bounds are what the table reaches (fastsim_table.h), with a margin.
   const rc::FastsimTable table;
   const rc::Fastsim fastsim;
   std::mt19937_64 rng(11);
@@ -148,7 +151,7 @@ TEST(FastsimTable, AgreesWithDirectFastsimOverTheDomain) {
   EXPECT_LE(max_f, kFastsimTableMaxForceError);
   EXPECT_LE(max_m, kFastsimTableMaxMomentError);
   EXPECT_LE(errors[errors.size() / 2], 7e-4);  // the median is well inside the brief's target
-  EXPECT_LE(errors[errors.size() * 99 / 100], 5e-3);
+  EXPECT_LE(errors[errors.size() * 99 / 100], kFastsimTable99PercentError);
   std::printf(
       "table vs direct: max |dF|/(muN) %.3g, max |dMz|/(muN a^1/3 b^2/3) %.3g, median %.3g, "
       "99%% %.3g\n",
