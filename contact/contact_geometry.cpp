@@ -118,7 +118,20 @@ ContactGeometryTable ContactGeometryTable::build(const Profile& wheel, const Pro
       points[static_cast<std::size_t>(index)] = p;
     }
   }
-  return from_points(std::move(points));
+  ContactGeometryTable table = from_points(std::move(points));
+  table.centred_height_ = search.centred_height();
+  return table;
+}
+
+GeometryPoint weighted_sum(const GeometryPoint& a, double wa, const GeometryPoint& b, double wb) {
+  double fa[ContactGeometryTable::kFields], fb[ContactGeometryTable::kFields];
+  pack(a, fa);
+  pack(b, fb);
+  for (std::size_t j = 0; j < ContactGeometryTable::kFields; ++j) fa[j] = wa * fa[j] + wb * fb[j];
+  GeometryPoint g;
+  g.y = wa * a.y + wb * b.y;
+  unpack(fa, g);
+  return g;
 }
 
 double flange_tip_height(const Profile& wheel) {

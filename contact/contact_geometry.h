@@ -60,6 +60,10 @@ struct GeometryPoint {
   }
 };
 
+/// wa·a + wb·b of every interpolated quantity (roll, lift, both wheels' contacts) and of y: a
+/// blend of two geometries (wa + wb = 1) or a difference quotient (wb = −wa = 1/h).
+GeometryPoint weighted_sum(const GeometryPoint& a, double wa, const GeometryPoint& b, double wb);
+
 /// Height of the flange tip: the largest vertical coordinate (radius increase over the taping
 /// line) of a wheel profile in the convention of contact_search.h [m].
 double flange_tip_height(const Profile& wheel);
@@ -98,6 +102,9 @@ class ContactGeometryTable {
   bool contains(double y) const { return y >= y_.front() && y <= y_.back(); }
   const std::vector<GeometryPoint>& points() const { return points_; }
   double step() const { return dy_; }  ///< grid step [m]
+  /// Height of the centred wheelset over the rails that the lift is measured from
+  /// (WheelsetContactSearch::centred_height()) [m, up]: 0 for a table from_points().
+  double centred_height() const { return centred_height_; }
   /// Whether grid interval i, [y_i, y_i+1], holds a jump of a wheel's contact point.
   bool jump_interval(std::size_t i) const { return jump_[i] != 0; }
 
@@ -115,6 +122,7 @@ class ContactGeometryTable {
   std::vector<double> start_slope_, end_slope_;
   std::vector<char> jump_;  // per interval
   double y0_ = 0.0, dy_ = 0.0, inverse_dy_ = 0.0;
+  double centred_height_ = 0.0;
 };
 
 }  // namespace railsim::contact

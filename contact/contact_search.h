@@ -79,6 +79,9 @@ class WheelsetContactSearch {
 
   /// Lateral position of the rail file's origin from the track centre line [m].
   double rail_offset() const { return rail_offset_; }
+  /// Height of the centred wheelset's centre (y = 0, ψ = 0) over a datum fixed to the rails'
+  /// height [m, up]; GeometryPoint::lift is measured from it. A wider gauge lowers it.
+  double centred_height() const { return -centred_z_; }
   const Profile& rail() const { return rail_; }
 
  private:
