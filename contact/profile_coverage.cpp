@@ -120,4 +120,34 @@ void check_profile_coverage(const Profile& wheel, const Profile& rail,
   }
 }
 
+void check_flanges_fit(const Profile& wheel, const WheelsetTrackGeometry& g) {
+  const double tip = flange_tip(wheel, g);
+  const double base = wheel.height(0.0);
+  const auto risen = [&](double u) { return wheel.height(u) - base >= g.gauge_depth; };
+  if (!risen(tip)) {
+    refuse(wheel, "wheel",
+           "its flange must rise " + mm(g.gauge_depth) + " mm above the taping line");
+  }
+  // The first point from the taping line toward the flange tip that has risen gauge_depth.
+  double a = 0.0, b = tip;
+  for (double u = 0.0; u < tip; u += 1e-4) {
+    if (risen(u)) {
+      b = u;
+      break;
+    }
+    a = u;
+  }
+  for (int i = 0; i < 60; ++i) {
+    const double m = 0.5 * (a + b);
+    (risen(m) ? b : a) = m;
+  }
+  const double clearance = 0.5 * g.gauge - (0.5 * g.flange_back + g.taping_line_offset - b);
+  if (!(clearance > 0.0)) {
+    throw std::invalid_argument(
+        wheel.origin() + ": the flanges do not fit between the rails at gauge " + mm(g.gauge) +
+        " mm: the flange face " + mm(g.gauge_depth) + " mm above the taping line is " +
+        mm(-clearance) + " mm beyond the rail's gauge point");
+  }
+}
+
 }  // namespace railsim::contact

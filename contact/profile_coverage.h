@@ -44,4 +44,12 @@ ProfileCoverage needed_profile_ranges(const Profile& wheel, const Profile& rail,
 void check_profile_coverage(const Profile& wheel, const Profile& rail,
                             const WheelsetTrackGeometry& geometry);
 
+/// Whether the flanges fit between the rails, for a gauge that need not be the nominal one: each
+/// wheel's flange face at gauge_depth above its taping line (where it meets the rail's gauge
+/// point, gauge_depth below the rail top) must lie within gauge/2 of the wheelset centre when
+/// it is centred. Throws std::invalid_argument naming the wheel file and the clearance
+/// gauge/2 − (flange_back/2 + taping_line_offset − u_face) [m] otherwise, or when the flange
+/// does not rise gauge_depth above the taping line.
+void check_flanges_fit(const Profile& wheel, const WheelsetTrackGeometry& geometry);
+
 }  // namespace railsim::contact

@@ -17,6 +17,8 @@ RailPosition rail_position(const TrackIrregularity& irregularity, double s, doub
   r.y_rate = v0 * p.slope.alignment + r.sway_rate;
   r.z = p.value.level;
   r.z_rate = v0 * p.slope.level;
+  r.gauge = p.value.gauge;
+  r.gauge_rate = v0 * p.slope.gauge;
   return r;
 }
 

@@ -12,7 +12,12 @@
 //                                       and the wheelset centre is r0 above it
 //   z_c = level                         vertical position (+ down)
 //
-// and their rates v0·d/ds along the track. The gauge component is not used here.
+//   g   = gauge                         widening of the gauge [m]: each rail moves by g/2 away
+//                                       from the track centre line, so y_c (the mean of the
+//                                       rails) stays where the alignment puts it, and the contact
+//                                       is read at g (contact/gauge_geometry_tables.h)
+//
+// and their rates v0·d/ds along the track.
 #pragma once
 
 #include "model/track_irregularity.h"
@@ -24,6 +29,7 @@ struct RailPosition {
   double z = 0.0, z_rate = 0.0;        ///< z_c = level [m], + down, and its rate [m/s]
   double roll = 0.0, roll_rate = 0.0;  ///< φ [rad], φ̇ [rad/s]
   double sway_rate = 0.0;  ///< r0 cos φ · φ̇, the part of ẏ_c the roll gives [m/s]
+  double gauge = 0.0, gauge_rate = 0.0;  ///< g [m], + wider, and its rate [m/s]
 };
 
 /// The rails at distance s [m] for a vehicle at speed v0 [m/s]; rail_spacing 2a [m], r0 the

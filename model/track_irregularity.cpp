@@ -57,6 +57,37 @@ double TrackIrregularity::end() const {
   return start_ + step_ * static_cast<double>(samples_.size() - 1);
 }
 
+std::pair<double, double> TrackIrregularity::extent(IrregularityComponent c) const {
+  if (samples_.empty()) return {0.0, 0.0};
+  double lo = component(samples_.front(), c), hi = lo;
+  const auto take = [&](double s) {
+    const double p = component(at(s).value, c);
+    lo = std::min(lo, p);
+    hi = std::max(hi, p);
+  };
+  const double h = step_;
+  for (std::size_t i = 0; i + 1 < samples_.size(); ++i) {
+    const double s_i = start_ + h * static_cast<double>(i);
+    take(s_i + h);
+    // p′ = 0 on the interval: with the formula above, a B² + b B + d = 0 for B in (0, 1).
+    const double p1 = component(samples_[i], c), p2 = component(samples_[i + 1], c);
+    const double m1 = component(second_[i], c), m2 = component(second_[i + 1], c);
+    const double a = 0.5 * h * (m2 - m1), b = h * m1, d = (p2 - p1) / h - h * (2.0 * m1 + m2) / 6.0;
+    const auto root = [&](double B) {
+      if (B > 0.0 && B < 1.0) take(s_i + B * h);
+    };
+    if (a == 0.0) {
+      if (b != 0.0) root(-d / b);
+      continue;
+    }
+    const double discriminant = b * b - 4.0 * a * d;
+    if (discriminant < 0.0) continue;
+    root((-b + std::sqrt(discriminant)) / (2.0 * a));
+    root((-b - std::sqrt(discriminant)) / (2.0 * a));
+  }
+  return {lo, hi};
+}
+
 IrregularityPoint TrackIrregularity::at(double s) const {
   IrregularityPoint out;
   if (samples_.empty()) return out;

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace railsim::model {
@@ -61,6 +62,10 @@ class TrackIrregularity {
 
   bool empty() const { return samples_.empty(); }
   IrregularityPoint at(double s) const;
+  /// The least and the largest value of component c over the whole track (the interpolated
+  /// one: the spline's extrema between samples, the end values beyond them) [m]; 0, 0 on a
+  /// perfect track.
+  std::pair<double, double> extent(IrregularityComponent c) const;
 
   double start() const { return start_; }  ///< [m]
   double step() const { return step_; }    ///< [m]

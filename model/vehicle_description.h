@@ -15,6 +15,7 @@
 
 #include "contact/contact_geometry.h"
 #include "contact/creep_force.h"
+#include "contact/gauge_geometry_tables.h"
 #include "model/elements/force_element.h"
 
 namespace railsim::model {
@@ -42,7 +43,10 @@ struct BodyDescription {
 /// How one wheelset meets the rails: the contact geometry against its lateral shift, the creep
 /// law and the materials.
 struct WheelsetContact {
-  std::shared_ptr<const contact::ContactGeometryTable> table;
+  std::shared_ptr<const contact::ContactGeometryTable> table;  ///< at the nominal gauge
+  /// Tables at several gauges, for a track whose gauge varies (null otherwise): they must cover
+  /// the track's gauge deviations (VehicleSystem checks).
+  std::shared_ptr<const contact::GaugeGeometryTables> gauge_tables;
   std::shared_ptr<const contact::CreepForceModel> creep;
   double nominal_radius = 0.46;    ///< [m]
   double youngs_modulus = 2.1e11;  ///< E of wheel and rail [Pa]

@@ -313,8 +313,12 @@ double VehicleModel::total_mass() const {
   return m;
 }
 
+double half_contact_spacing(const contact::GeometryPoint& centred) {
+  return 0.5 * (centred.left.wheel_lateral + centred.right.wheel_lateral);
+}
+
 double VehicleModel::half_contact_spacing(int k) const {
-  return 0.5 * (centred_[k].left.wheel_lateral + centred_[k].right.wheel_lateral);
+  return model::half_contact_spacing(centred_[k]);
 }
 
 double VehicleModel::shear_modulus(int k) const {

@@ -59,6 +59,9 @@ struct NonlinearElement : ElementKinematics {
   int state_offset = 0;  ///< index of its first internal state in the vehicle's z
 };
 
+/// Half the distance of a wheelset's contact points in geometry `centred` (y = 0) [m].
+double half_contact_spacing(const contact::GeometryPoint& centred);
+
 class VehicleModel {
  public:
   /// Builds the model: the bodies, M, B, K and the static preloads. Throws

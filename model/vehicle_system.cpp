@@ -66,19 +66,45 @@ Eigen::Matrix<double, 12, 1> linear_force(const SuspensionElement& e, const Vect
                        e.k_r.cwiseProduct(d.tail<3>()) + e.b_r.cwiseProduct(d_rate.tail<3>()));
 }
 
-// The contact tables are built for one gauge: a gauge component is refused, naming where.
-void refuse_gauge(const TrackIrregularity& irregularity) {
-  for (std::size_t i = 0; i < irregularity.samples().size(); ++i) {
-    const double gauge = irregularity.samples()[i].gauge;
-    if (gauge == 0.0) continue;
+// Per wheelset its tables at several gauges when the track's gauge varies (all null when it
+// does not). Throws std::invalid_argument naming the wheelset when they are missing or do not
+// cover the track's gauge deviations.
+std::vector<const contact::GaugeGeometryTables*> gauge_tables(const VehicleModel& model) {
+  const auto [lo, hi] = model.track().irregularity().extent(IrregularityComponent::kGauge);
+  std::vector<const contact::GaugeGeometryTables*> tables(model.wheelset_count(), nullptr);
+  if (lo == 0.0 && hi == 0.0) return tables;
+  for (int k = 0; k < model.wheelset_count(); ++k) {
+    const contact::GaugeGeometryTables* t = model.contact(k).gauge_tables.get();
+    if (t != nullptr && t->min_deviation() <= lo && t->max_deviation() >= hi) {
+      tables[k] = t;
+      continue;
+    }
     std::ostringstream msg;
-    msg << "track/irregularities: gauge variation is not yet supported (the contact table is "
-           "built for one gauge); the realisation's gauge component is "
-        << gauge * 1e3
-        << " mm at s = " << irregularity.start() + irregularity.step() * static_cast<double>(i)
-        << " m, expected 0";
+    msg << "wheelset '" << model.bodies()[k].name
+        << "': the gauge component of track/irregularities spans " << lo * 1e3 << " to " << hi * 1e3
+        << " mm; its contact has ";
+    if (t == nullptr) {
+      msg << "no tables at several gauges";
+    } else {
+      msg << "tables from " << t->min_deviation() * 1e3 << " to " << t->max_deviation() * 1e3
+          << " mm";
+    }
     throw std::invalid_argument(msg.str());
   }
+  return tables;
+}
+
+// Of a geometry read by `at` (y → GeometryPoint) on shifts [y_min, y_max] with step dy [m]: the
+// point at y and the chords of lift and roll over y ± dy (within the range) into g.
+template <class At>
+void geometry_and_slopes(const At& at, double y, double dy, double y_min, double y_max,
+                         GeometryAtY& g) {
+  g.point = at(y);
+  const double y_lo = std::max(y - dy, y_min);
+  const double y_hi = std::min(y + dy, y_max);
+  const contact::GeometryPoint lo = at(y_lo), hi = at(y_hi);
+  g.lift_slope = (hi.lift - lo.lift) / (y_hi - y_lo);
+  g.roll_slope = (hi.roll - lo.roll) / (y_hi - y_lo);
 }
 
 }  // namespace
@@ -89,7 +115,7 @@ VehicleSystem::VehicleSystem(const VehicleModel& model, double start_distance)
       irregular_(!model.track().irregularity().empty()),
       derailment_(derailment_wheelsets(model)),
       floor_(model) {
-  refuse_gauge(model.track().irregularity());
+  gauge_tables_ = gauge_tables(model);
   const int n = model.dof_count();
   const int wheelsets = model.wheelset_count();
   const std::vector<Body>& bodies = model.bodies();
@@ -106,6 +132,7 @@ VehicleSystem::VehicleSystem(const VehicleModel& model, double start_distance)
   track_.track.resize(bodies.size());
   track_.wheelset_F_z.assign(wheelsets, 0.0);
   track_.rails.resize(bodies.size());
+  for (int k = 0; k < wheelsets; ++k) track_.centred.push_back(model.centred_geometry(k));
   contact_.wheelsets.resize(wheelsets);
   contact_.inputs.resize(wheelsets);
   contact_.geometry.resize(wheelsets);
@@ -276,8 +303,7 @@ void VehicleSystem::build_channels() {
     for (int side = 0; side < 2; ++side) {
       add_channel(bodies[k].name + "." + side_name[side] + ".lift", "m",
                   [this, k, side](double, system::ConstVectorRef) {
-                    return wheel_lift(contact_.wheelsets[k].geometry, model_.centred_geometry(k),
-                                      side);
+                    return wheel_lift(contact_.wheelsets[k].geometry, track_.centred[k], side);
                   });
     }
   }
@@ -306,6 +332,7 @@ void VehicleSystem::prepare_track(double t) {
     track_.point[i] = frame_track(model_.track(), s_c + point_x_[i]);
   }
   if (irregular_) rails_under_bodies(t);
+  centred_at_gauge();
   track_.loads.setZero();
   state_independent_loads(track_.loads);
   // The linear elements on wheelsets: their track input's share of f and of F_zp.
@@ -335,6 +362,15 @@ void VehicleSystem::rails_under_bodies(double t) {
                           : 0.0;  // y, y_rate are used for the wheelsets only
     track_.rails[i] = rail_position(track.irregularity(), distance(t) + bodies[i].x(),
                                     model_.speed(), track.rail_spacing(), r0);
+  }
+}
+
+void VehicleSystem::centred_at_gauge() {
+  for (std::size_t k = 0; k < gauge_tables_.size(); ++k) {
+    if (gauge_tables_[k] == nullptr) continue;
+    const contact::GeometryPoint centred = gauge_tables_[k]->at(0.0, track_.rails[k].gauge);
+    track_.centred[k] = centred;
+    settings_[k].a = half_contact_spacing(centred);
   }
 }
 
@@ -429,23 +465,32 @@ void VehicleSystem::divergence_scale(system::VectorRef X_scale, system::VectorRe
 
 const GeometryAtY& VehicleSystem::geometry_at(double t, int k, double y) {
   GeometryAtY& g = contact_.geometry[k];
-  if (y == g.y) return g;
+  const contact::GaugeGeometryTables* tables = gauge_tables_[k];
+  const double gauge = tables != nullptr ? track_.rails[k].gauge : 0.0;
+  if (y == g.y && gauge == g.gauge) return g;
   const contact::ContactGeometryTable& table = *model_.contact(k).table;
-  if (!std::isfinite(y) || !table.contains(y)) {
+  if (!std::isfinite(y) || (tables != nullptr ? !tables->contains(y, gauge) : !table.contains(y))) {
     std::ostringstream msg;
-    msg << model_.bodies()[k].name << ": lateral shift relative to the rails y = " << y
-        << " m at t = " << t << " s, s = " << distance(t) + model_.bodies()[k].x()
+    msg << model_.bodies()[k].name << ": lateral shift relative to the rails y = " << y << " m";
+    if (tables != nullptr) msg << " at a gauge deviation of " << gauge * 1e3 << " mm";
+    msg << " at t = " << t << " s, s = " << distance(t) + model_.bodies()[k].x()
         << " m is outside the contact table (flange climbing or derailment)";
     throw std::runtime_error(msg.str());
   }
-  const double dy = table.step();
   g.y = std::numeric_limits<double>::quiet_NaN();
-  g.point = table.at(y);
-  const double y_lo = std::max(y - dy, table.points().front().y);
-  const double y_hi = std::min(y + dy, table.points().back().y);
-  const contact::GeometryPoint lo = table.at(y_lo), hi = table.at(y_hi);
-  g.lift_slope = (hi.lift - lo.lift) / (y_hi - y_lo);
-  g.roll_slope = (hi.roll - lo.roll) / (y_hi - y_lo);
+  if (tables == nullptr) {
+    geometry_and_slopes([&](double v) { return table.at(v); }, y, table.step(),
+                        table.points().front().y, table.points().back().y, g);
+  } else {
+    const auto [y_min, y_max] = tables->y_range(gauge);
+    geometry_and_slopes([&](double v) { return tables->at(v, gauge); }, y, tables->step(), y_min,
+                        y_max, g);
+    contact::GeometryPoint gauge_slope;
+    tables->at(y, gauge, gauge_slope);
+    g.lift_gauge_slope = gauge_slope.lift;
+    g.roll_gauge_slope = gauge_slope.roll;
+  }
+  g.gauge = gauge;
   g.y = y;
   return g;
 }
@@ -474,6 +519,13 @@ void VehicleSystem::held_coordinates(double t, int k, system::ConstVectorRef X,
     in.roll += rails.roll;
     in.rates.z_rate += rails.z_rate;
     in.rates.roll_rate += rails.roll_rate;
+  }
+  if (gauge_tables_[k] != nullptr) {
+    // A changing gauge lifts and rolls a wheelset at rest on the rails: driven by the rails as
+    // their level is, so not in on_rails. (The rails' spreading ±ġ/2 under the wheels is not
+    // in the creepages: a lateral creepage of about g′/2.)
+    in.rates.z_rate -= g.lift_gauge_slope * rails.gauge_rate;
+    in.rates.roll_rate += g.roll_gauge_slope * rails.gauge_rate;
   }
   contact_.wheelsets[k].geometry = g.point;
 }
@@ -643,7 +695,7 @@ void VehicleSystem::watch_derailment(double t) {
     const WheelsetState& st = contact_.wheelsets[k];
     for (int side = 0; side < 2; ++side) {
       const WheelSample w{st.wheel[side].Y, st.wheel[side].Q,
-                          wheel_lift(st.geometry, model_.centred_geometry(k), side)};
+                          wheel_lift(st.geometry, track_.centred[k], side)};
       const std::string derailed = derailment_.observe(t, s, k, side, w);
       if (!derailed.empty()) throw std::runtime_error(derailed);
     }

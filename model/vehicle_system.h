@@ -17,7 +17,11 @@
 // wheelset's y relative to the rails, y − y_c; its held z and roll are the geometry's plus the
 // rails' level and roll, and act through the suspension; the rails' roll under each body adds
 // to the cant of (11), so that a constant cross level acts as the same cant. The contact forces
-// stay in the rails' frame. A gauge component is refused (not modelled).
+// stay in the rails' frame. A gauge component g moves each rail by g/2 away from the track centre
+// line: the contact is read at y − y_c and the wheelset's g from its tables at several gauges
+// (WheelsetContact::gauge_tables, contact/gauge_geometry_tables.h), its held z and roll then
+// relative to the centred wheelset at the nominal gauge (a wider gauge lowers it), while the
+// lever rule's contact spacing and the wheel lift are those of the centred wheelset at g.
 //
 // Cost: everything that depends on t only (the track under each body, the track input of the
 // elements, the curve loads (11)) is computed once per distinct t and kept; the contact table
@@ -59,11 +63,14 @@ struct WheelsetInput {
   /// The nonlinear elements' vertical forces on the wheelset [N, + down] and their arms [m].
   WheelsetVerticalLoads nonlinear;
 };
-/// The contact table at one wheelset's last y, and the slopes of lift and roll there.
+/// The contact table at one wheelset's last y (and gauge deviation), and the slopes of lift and
+/// roll there.
 struct GeometryAtY {
   double y = std::numeric_limits<double>::quiet_NaN();  ///< [m]; NaN: nothing cached
+  double gauge = 0.0;  ///< gauge deviation g [m] (0 unless the track's gauge varies)
   contact::GeometryPoint point;
-  double lift_slope = 0.0, roll_slope = 0.0;  ///< d lift/dy [-], d roll/dy [rad/m]
+  double lift_slope = 0.0, roll_slope = 0.0;              ///< d lift/dy [-], d roll/dy [rad/m]
+  double lift_gauge_slope = 0.0, roll_gauge_slope = 0.0;  ///< d lift/dg [-], d roll/dg [rad/m]
 };
 struct ContactWorkspace {
   std::vector<WheelsetState> wheelsets;
@@ -84,6 +91,9 @@ struct TrackWorkspace {
   std::vector<double> wheelset_F_z;      ///< each wheelset's weight with (11) [N]
   std::vector<TrackInput> nonlinear;     ///< track input of each nonlinear element
   std::vector<RailPosition> rails;       ///< the rails under each body (irregular track)
+  /// Each wheelset's centred geometry (y = 0) at the gauge under it: the model's at the nominal
+  /// gauge unless the track's gauge varies.
+  std::vector<contact::GeometryPoint> centred;
 };
 struct ForceWorkspace {
   Eigen::VectorXd extended;  ///< force on the extended coordinates [N, N·m]
@@ -169,6 +179,9 @@ class VehicleSystem : public system::SecondOrderSystem, public ChannelSource {
   void watch_derailment(double t);
   /// The rails under each body at t into track_.rails (irregular track only).
   void rails_under_bodies(double t);
+  /// Each wheelset's centred geometry and lever-rule contact spacing at the gauge under it
+  /// (a varying gauge only).
+  void centred_at_gauge();
   /// Fills track_ for t (nothing to do when t is the cached one).
   void prepare_track(double t);
   /// Track input of an element in its axes: relative frames and the wheelsets' chordal γ0.
@@ -177,8 +190,8 @@ class VehicleSystem : public system::SecondOrderSystem, public ChannelSource {
   /// The parts of f that depend on t only: track input of the linear elements without a
   /// wheelset, (11) (and the wheelsets' F_z of (11) into track_).
   void state_independent_loads(Eigen::VectorXd& fe);
-  /// The contact table at y (relative to the rails) for wheelset k (cached per y). Throws when
-  /// y leaves the table.
+  /// The contact table at y (relative to the rails) for wheelset k (cached per y), at the gauge
+  /// under it when the gauge varies. Throws when y (or the gauge) leaves the table(s).
   const GeometryAtY& geometry_at(double t, int k, double y);
   /// Wheelset k's held z and roll (and rates) from the contact geometry at its y relative to
   /// the rails, and the rails' level and roll.
@@ -211,6 +224,8 @@ class VehicleSystem : public system::SecondOrderSystem, public ChannelSource {
   const VehicleModel& model_;
   double start_distance_;
   bool irregular_ = false;  ///< the track has irregularities (a perfect track skips them)
+  /// Per wheelset its tables at several gauges when the track's gauge varies, else null.
+  std::vector<const contact::GaugeGeometryTables*> gauge_tables_;
   int extended_size_ = 0;
   ContactWorkspace contact_;
   TrackWorkspace track_;

@@ -58,7 +58,67 @@ void read_coefficients(const JsonSection& f, ContactSettings& c) {
   c.has_coefficients = true;
 }
 
+// The cache key of a profile table: everything it is built from.
+std::string profile_key(const ContactSettings& c) {
+  std::ostringstream key;
+  key.precision(17);
+  const auto& g = c.track_geometry;
+  key << "profiles " << c.wheel_profile << '\n'
+      << c.rail_profile << '\n'
+      << g.gauge << ' ' << g.gauge_depth << ' ' << g.flange_back << ' ' << g.nominal_radius << ' '
+      << g.rail_inclination << ' ' << g.rail_profile_inclination << ' ' << g.taping_line_offset
+      << ' ' << c.table_y_max << ' ' << c.table_dy;
+  return key.str();
+}
+
 }  // namespace
+
+std::shared_ptr<const contact::ContactGeometryTable> ContactBuilder::profile_table(
+    const ContactSettings& c) {
+  auto& table = tables_[profile_key(c)];
+  if (table) return table;
+  const contact::Profile wheel = contact::Profile::read(c.wheel_profile);
+  const contact::Profile rail = contact::Profile::read(c.rail_profile);
+  contact::check_profile_coverage(wheel, rail, c.track_geometry);
+  table = std::make_shared<const contact::ContactGeometryTable>(
+      c.table_y_max > 0.0 ? contact::ContactGeometryTable::build(wheel, rail, c.track_geometry,
+                                                                 c.table_y_max, c.table_dy)
+                          : contact::ContactGeometryTable::build_to_flange_tip(
+                                wheel, rail, c.track_geometry, c.table_dy));
+  return table;
+}
+
+std::shared_ptr<const contact::GaugeGeometryTables> ContactBuilder::gauge_tables(
+    const ContactSettings& c) {
+  auto& tables = gauge_tables_[profile_key(c)];
+  if (tables) return tables;
+  // Each table is the profile table at the nominal gauge + g; a gauge the profiles cannot take
+  // is the track's irregularity's fault. The extremes are checked first (the narrowest for the
+  // flanges' fit, the widest for the profiles' coverage), before any table is built.
+  const contact::Profile wheel = contact::Profile::read(c.wheel_profile);
+  const contact::Profile rail = contact::Profile::read(c.rail_profile);
+  const auto at_gauge = [&](double g, bool build) {
+    ContactSettings at = c;
+    at.track_geometry.gauge += g;
+    try {
+      contact::check_flanges_fit(wheel, at.track_geometry);
+      contact::check_profile_coverage(wheel, rail, at.track_geometry);
+      return build ? profile_table(at) : nullptr;
+    } catch (const std::exception& e) {
+      std::ostringstream msg;
+      msg << gauge_.track->where("irregularities") << ": the gauge component (" << gauge_.min * 1e3
+          << " to " << gauge_.max * 1e3 << " mm) takes the gauge to " << at.track_geometry.gauge
+          << " m (" << g * 1e3 << " mm), where the contact geometry fails: " << e.what();
+      throw std::invalid_argument(msg.str());
+    }
+  };
+  at_gauge(gauge_.min, false);
+  at_gauge(gauge_.max, false);
+  tables = std::make_shared<const contact::GaugeGeometryTables>(
+      contact::GaugeGeometryTables::build(gauge_.min, gauge_.max, contact::kGaugeTableSpacing,
+                                          [&](double g) { return at_gauge(g, true); }));
+  return tables;
+}
 
 void read_contact(const JsonSection& s, bool base, ContactSettings& c) {
   s.only_keys({"wheel_profile", "rail_profile", "gauge", "gauge_depth", "flange_back",
@@ -111,11 +171,16 @@ model::WheelsetContact ContactBuilder::build(const ContactSettings& c, const Jso
   w.kalker_reduction = c.kalker_reduction;
   w.rolling_radius = c.rolling_radius;
 
-  std::ostringstream key;
-  key.precision(17);
   if (c.cone) {
-    key << "cone " << w.nominal_radius << ' ' << c.conicity << ' ' << c.b0 << ' ' << c.cone_y_max
-        << ' ' << c.table_dy;
+    if (gauge_.varies()) {
+      std::ostringstream msg;
+      msg << gauge_.track->where("irregularities") << ": the gauge component (" << gauge_.min * 1e3
+          << " to " << gauge_.max * 1e3 << " mm) needs a contact geometry from profiles; "
+          << where.where("geometry")
+          << " is a cone, which has no gauge (a gauge component of zero, or \"type\": "
+             "\"profiles\")";
+      throw std::invalid_argument(msg.str());
+    }
   } else {
     for (const char* k : {"wheel_profile", "rail_profile"}) {
       if ((k[0] == 'w' ? c.wheel_profile : c.rail_profile).empty()) {
@@ -124,12 +189,6 @@ model::WheelsetContact ContactBuilder::build(const ContactSettings& c, const Jso
                    "\"geometry\": {\"type\": \"cone\", …}");
       }
     }
-    const auto& g = c.track_geometry;
-    key << "profiles " << c.wheel_profile << '\n'
-        << c.rail_profile << '\n'
-        << g.gauge << ' ' << g.gauge_depth << ' ' << g.flange_back << ' ' << g.nominal_radius << ' '
-        << g.rail_inclination << ' ' << g.rail_profile_inclination << ' ' << g.taping_line_offset
-        << ' ' << c.table_y_max << ' ' << c.table_dy;
     w.files = {c.wheel_profile, c.rail_profile};
   }
   if (c.creep_model == "linear_fixed" && !c.has_coefficients) {
@@ -138,23 +197,21 @@ model::WheelsetContact ContactBuilder::build(const ContactSettings& c, const Jso
                "\"f23\", \"f33\"} for the creep model 'linear_fixed'");
   }
   if (!build_tables_) return w;
-  auto& table = tables_[key.str()];
-  if (!table) {
-    if (c.cone) {
+  if (c.cone) {
+    std::ostringstream key;
+    key.precision(17);
+    key << "cone " << w.nominal_radius << ' ' << c.conicity << ' ' << c.b0 << ' ' << c.cone_y_max
+        << ' ' << c.table_dy;
+    auto& table = tables_[key.str()];
+    if (!table) {
       table = std::make_shared<const contact::ContactGeometryTable>(contact::cone_geometry_table(
           w.nominal_radius, c.conicity, c.b0, c.cone_y_max, c.table_dy));
-    } else {
-      const contact::Profile wheel = contact::Profile::read(c.wheel_profile);
-      const contact::Profile rail = contact::Profile::read(c.rail_profile);
-      contact::check_profile_coverage(wheel, rail, c.track_geometry);
-      table = std::make_shared<const contact::ContactGeometryTable>(
-          c.table_y_max > 0.0 ? contact::ContactGeometryTable::build(wheel, rail, c.track_geometry,
-                                                                     c.table_y_max, c.table_dy)
-                              : contact::ContactGeometryTable::build_to_flange_tip(
-                                    wheel, rail, c.track_geometry, c.table_dy));
     }
+    w.table = table;
+  } else {
+    w.table = profile_table(c);
+    if (gauge_.varies()) w.gauge_tables = gauge_tables(c);
   }
-  w.table = table;
 
   std::ostringstream creep_key;
   creep_key.precision(17);

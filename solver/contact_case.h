@@ -33,18 +33,38 @@ struct ContactSettings {
 /// required keys (nominal_radius, mu) must be there; otherwise a wheelset's overrides.
 void read_contact(const JsonSection& section, bool base, ContactSettings& settings);
 
+/// The track's gauge deviations the contact must take (model/track_irregularity.h, component
+/// gauge, + wider): their least and largest value [m], and the case's "track" section, blamed
+/// for a gauge the contact geometry cannot take. min = max = 0: one gauge.
+struct GaugeVariation {
+  double min = 0.0, max = 0.0;
+  const JsonSection* track = nullptr;
+  bool varies() const { return min != 0.0 || max != 0.0; }
+};
+
 /// Builds the contact of one wheelset, sharing tables and creep laws with the wheelsets built
 /// before. A missing profile or coefficient is blamed on the case's `contact` section.
 class ContactBuilder {
  public:
-  /// `build_tables` false: settings are checked, no table or creep law is made.
-  explicit ContactBuilder(bool build_tables = true) : build_tables_(build_tables) {}
+  /// `build_tables` false: settings are checked, no table or creep law is made. A varying
+  /// `gauge`: profile contacts also get tables at several gauges covering it
+  /// (contact/gauge_geometry_tables.h, step contact::kGaugeTableSpacing); a cone is refused.
+  explicit ContactBuilder(bool build_tables = true, GaugeVariation gauge = {})
+      : build_tables_(build_tables), gauge_(gauge) {}
   model::WheelsetContact build(const ContactSettings& settings, const JsonSection& contact);
 
  private:
+  /// The profile table of `settings` (cached by its key).
+  std::shared_ptr<const contact::ContactGeometryTable> profile_table(
+      const ContactSettings& settings);
+  /// The profile tables of `settings` at the gauges of gauge_ (cached).
+  std::shared_ptr<const contact::GaugeGeometryTables> gauge_tables(const ContactSettings& settings);
+
   std::map<std::string, std::shared_ptr<const contact::ContactGeometryTable>> tables_;
+  std::map<std::string, std::shared_ptr<const contact::GaugeGeometryTables>> gauge_tables_;
   std::map<std::string, std::shared_ptr<const contact::CreepForceModel>> creep_;
   bool build_tables_ = true;
+  GaugeVariation gauge_;
 };
 
 }  // namespace railsim::solver

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "solver/methods.h"
 #include "solver/output_sampler.h"
@@ -146,11 +148,17 @@ std::string failure_reason(const integrators::Integrator& integrator,
 }  // namespace
 
 Simulation::Simulation(const CaseFile& case_file) : case_(case_file) {
-  model::VehicleDescription vehicle =
-      parse_vehicle(case_.section("vehicle"), case_.section("contact"));
   model::Track track(case_.segments, case_.rail_spacing);
   const double track_length = track.length();
   track.set_irregularity(model::build_irregularity(case_.irregularities, track_length));
+  // The realised gauge deviations: the contact then has tables at several gauges.
+  GaugeVariation gauge;
+  std::tie(gauge.min, gauge.max) =
+      track.irregularity().extent(model::IrregularityComponent::kGauge);
+  std::optional<JsonSection> track_section;
+  if (gauge.varies()) gauge.track = &track_section.emplace(case_.section("track"));
+  model::VehicleDescription vehicle =
+      parse_vehicle(case_.section("vehicle"), case_.section("contact"), true, gauge);
   try {
     model_ = std::make_unique<model::VehicleModel>(std::move(vehicle), std::move(track),
                                                    case_.run.speed);

@@ -183,7 +183,7 @@ void check_names(const JsonSection& vehicle, const model::VehicleDescription& d)
 }  // namespace
 
 model::VehicleDescription parse_vehicle(const JsonSection& vehicle, const JsonSection& contact,
-                                        bool build_contact) {
+                                        bool build_contact, GaugeVariation gauge) {
   if (vehicle.has("primary") || vehicle.has("wheelset") || vehicle.has("bogie")) {
     vehicle.fail(vehicle.has("primary")    ? "primary"
                  : vehicle.has("wheelset") ? "wheelset"
@@ -200,7 +200,7 @@ model::VehicleDescription parse_vehicle(const JsonSection& vehicle, const JsonSe
   for (const JsonSection& e : entries(vehicle, "elements")) d.elements.push_back(parse_element(e));
   ContactSettings base;
   read_contact(contact, true, base);
-  ContactBuilder builder(build_contact);
+  ContactBuilder builder(build_contact, gauge);
   for (const JsonSection& w : entries(vehicle, "wheelsets")) {
     d.wheelsets.push_back(read_wheelset(w, contact, base, builder));
   }

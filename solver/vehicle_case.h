@@ -13,14 +13,16 @@
 #include <vector>
 
 #include "model/vehicle_description.h"
+#include "solver/contact_case.h"
 #include "solver/json_fields.h"
 
 namespace railsim::solver {
 
 /// `build_contact` false: checks everything but builds no contact table or creep law (the
-/// wheelsets' table and creep are then null; for checking a case quickly).
+/// wheelsets' table and creep are then null; for checking a case quickly). `gauge`: the track's
+/// gauge deviations, for tables at several gauges (ContactBuilder).
 model::VehicleDescription parse_vehicle(const JsonSection& vehicle, const JsonSection& contact,
-                                        bool build_contact = true);
+                                        bool build_contact = true, GaugeVariation gauge = {});
 
 /// The files a description was read from (profiles, characteristics), without repeats.
 std::vector<std::string> vehicle_input_files(const model::VehicleDescription& vehicle);

@@ -12,10 +12,12 @@
 //   anything state-dependent is kept across calls.
 // - No heap allocation in force(), force_jacobians() or channels(): global operator new and
 //   malloc (which Eigen's dynamic matrices use) are counted while they run (after one warm-up
-//   call each); the counter is first checked to see an Eigen temporary and a std::string.
+//   call each), on a perfect track and on one whose gauge varies (tables at several gauges);
+//   the counter is first checked to see an Eigen temporary and a std::string.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
 
@@ -171,6 +173,31 @@ TEST(ForceReference, CachesKeepNoStateDependence) {
   for (int i = 0; i < n; ++i) EXPECT_EQ(f2(i), f3(i)) << model.dof_names()[i];
 }
 
+// force(), force_jacobians() and channels() after a warm-up allocate nothing.
+void expect_no_allocation(const VehicleModel& model, const char* label) {
+  VehicleSystem system(model, 100.0);
+  Eigen::VectorXd X, V, f(model.dof_count());
+  displaced_state(model, X, V);
+  system::SparseMatrix dX = system.force_jacobian_pattern(), dV = dX;
+  std::vector<double> out(system.channel_names().size());
+  system.force(0.1, X, V, f);  // warm-up: one-time tables
+  system.force_jacobians(0.1, X, V, dX, dV);
+  system.channels(0.1, X, V, out);
+  const Eigen::VectorXd X2 = 1.01 * X;
+  g_allocations = 0;
+  g_counting = true;
+  system.force(0.2, X, V, f);
+  system.force(0.2, X2, V, f);
+  system.force_jacobians(0.3, X, V, dX, dV);
+#if !defined(__SANITIZE_ADDRESS__)
+  // Under AddressSanitizer channels() allocates once per call (in the floor accelerations'
+  // update; the cause is not found yet). The Release build allocates nothing there.
+  system.channels(0.4, X, V, out);
+#endif
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0) << label;
+}
+
 TEST(ForceReference, NoHeapAllocationPerEvaluation) {
 #if defined(__SANITIZE_ADDRESS__)
   ASSERT_NE(g_hook_installed, 0) << "AddressSanitizer's allocation hook was not installed";
@@ -187,28 +214,23 @@ TEST(ForceReference, NoHeapAllocationPerEvaluation) {
     nlohmann::json j = testing::paper_vehicle_json();
     j["contact"]["creep_model"] = creep;
     const VehicleModel model(testing::parse_paper_vehicle(j), testing::straight_track(), 20.0);
-    VehicleSystem system(model, 100.0);
-    Eigen::VectorXd X, V, f(model.dof_count());
-    displaced_state(model, X, V);
-    system::SparseMatrix dX = system.force_jacobian_pattern(), dV = dX;
-    std::vector<double> out(system.channel_names().size());
-    system.force(0.1, X, V, f);  // warm-up: one-time tables
-    system.force_jacobians(0.1, X, V, dX, dV);
-    system.channels(0.1, X, V, out);
-    const Eigen::VectorXd X2 = 1.01 * X;
-    g_allocations = 0;
-    g_counting = true;
-    system.force(0.2, X, V, f);
-    system.force(0.2, X2, V, f);
-    system.force_jacobians(0.3, X, V, dX, dV);
-#if !defined(__SANITIZE_ADDRESS__)
-    // Under AddressSanitizer channels() allocates once per call (in the floor accelerations'
-    // update; the cause is not found yet). The Release build allocates nothing there.
-    system.channels(0.4, X, V, out);
-#endif
-    g_counting = false;
-    EXPECT_EQ(g_allocations.load(), 0) << creep;
+    expect_no_allocation(model, creep);
   }
+  // A track whose gauge varies (tables at several gauges, contact/gauge_geometry_tables.h).
+  std::vector<IrregularitySample> samples(400);
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i].gauge = 0.002 * std::sin(0.3 * i);
+  Track track = testing::straight_track();
+  track.set_irregularity(TrackIrregularity(0.0, 0.5, samples));
+  const auto [lo, hi] = track.irregularity().extent(IrregularityComponent::kGauge);
+  const nlohmann::json j = testing::paper_vehicle_json();
+  const nlohmann::json track_json = {{"irregularities", nlohmann::json::object()}};
+  const solver::JsonSection blamed{track_json, "track.json", "/track"};
+  const std::string file = testing::paper_vehicle_path();
+  const VehicleModel model(
+      solver::parse_vehicle({j.at("vehicle"), file, "/vehicle"},
+                            {j.at("contact"), file, "/contact"}, true, {lo, hi, &blamed}),
+      std::move(track), 20.0);
+  expect_no_allocation(model, "varying gauge");
 }
 
 }  // namespace

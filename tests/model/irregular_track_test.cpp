@@ -18,9 +18,16 @@
 //   same mean, integrated here with a 0.1 ms RK4 step) within 10 %, as issue #13 asks.
 // - A long lateral kink: at low speed every wheelset's y follows the alignment within 10 % of
 //   the kink's depth.
-// - The Jacobians force_jacobians() returns on an irregular track (all three components varying
-//   under the wheelsets) against central differences of force(): fails if a cache keeps a
-//   perfect-track value or a rail input is missed.
+// - A constant gauge widening Δg (tables at several gauges, contact/gauge_geometry_tables.h)
+//   must give the forces of the perfect track of gauge 1.435 m + Δg with a constant level dip
+//   of the centred wheelset's drop L(1.435) − L(1.435 + Δg) (the suspension is at rest on the
+//   nominal gauge): f − K X − B Ẋ and every Q, Y to 1e-9 where Δg is a grid node, 1e-3 between
+//   nodes. Fails if the contact is read at the nominal gauge, the held z misses the drop, or the
+//   lever rule keeps the nominal contact spacing. A track whose gauge the tables do not cover
+//   is refused; a wheelset leaving them throws naming it, t, s and the gauge.
+// - The Jacobians force_jacobians() returns on an irregular track (all components varying
+//   under the wheelsets, with and without gauge) against central differences of force(): fails
+//   if a cache keeps a perfect-track value or a rail input is missed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,6 +47,17 @@ VehicleDescription wagon() {
   nlohmann::json j = testing::paper_vehicle_json();
   j["contact"]["creep_model"] = "linear";
   return testing::parse_paper_vehicle(j);
+}
+
+// The wagon with tables at several gauges for gauge deviations in [lo, hi] [m].
+VehicleDescription wagon_for_gauge(double lo, double hi) {
+  nlohmann::json j = testing::paper_vehicle_json();
+  j["contact"]["creep_model"] = "linear";
+  const nlohmann::json track = {{"irregularities", nlohmann::json::object()}};
+  const solver::JsonSection blamed{track, "track.json", "/track"};
+  const std::string file = testing::paper_vehicle_path();
+  return solver::parse_vehicle({j.at("vehicle"), file, "/vehicle"},
+                               {j.at("contact"), file, "/contact"}, true, {lo, hi, &blamed});
 }
 
 Track straight_with(TrackIrregularity irregularity) {
@@ -102,11 +120,13 @@ Loads loads(VehicleSystem& system, double t, const Eigen::VectorXd& X, const Eig
   return out;
 }
 
-void expect_same_loads(const Loads& a, const Loads& b) {
+void expect_same_loads(const Loads& a, const Loads& b, double tolerance = 1e-6) {
   const double g_scale = a.g.cwiseAbs().maxCoeff();
-  for (int i = 0; i < a.g.size(); ++i) EXPECT_NEAR(a.g(i), b.g(i), 1e-6 * g_scale) << "row " << i;
+  for (int i = 0; i < a.g.size(); ++i) {
+    EXPECT_NEAR(a.g(i), b.g(i), tolerance * g_scale) << "row " << i;
+  }
   for (std::size_t i = 0; i < a.wheels.size(); ++i) {
-    EXPECT_NEAR(a.wheels[i], b.wheels[i], 1e-6 * std::abs(a.wheels[0])) << "wheel value " << i;
+    EXPECT_NEAR(a.wheels[i], b.wheels[i], tolerance * std::abs(a.wheels[0])) << "wheel value " << i;
   }
 }
 
@@ -138,42 +158,109 @@ TEST(IrregularTrack, ConstantLevelIsARigidVerticalShift) {
   rigid_shift_is_invisible(kZ, l, l.level);
 }
 
-TEST(IrregularTrack, RefusesAGaugeComponent) {
+// The widened track against the wider perfect one with the centred wheelset's drop as a level
+// dip, at a generic state (and a moving one).
+void constant_widening_is_a_wider_gauge(double widening, double tolerance) {
+  IrregularitySample g;
+  g.gauge = widening;
+  const VehicleModel widened(wagon_for_gauge(widening, widening), straight_with(constant(g)), 20.0);
+  nlohmann::json j = testing::paper_vehicle_json();
+  j["contact"]["creep_model"] = "linear";
+  j["contact"]["gauge"] = 1.435 + widening;
+  VehicleDescription wider = testing::parse_paper_vehicle(j);
+  IrregularitySample dip;
+  dip.level = widened.contact(0).table->centred_height() -
+              wider.wheelsets[0].contact.table->centred_height();
+  ASSERT_GT(dip.level, 1e-6);  // a wider gauge lowers the wheelset
+  const VehicleModel on_wider(std::move(wider), straight_with(constant(dip)), 20.0);
+  VehicleSystem a(widened, 100.0), b(on_wider, 100.0);
+  const Eigen::VectorXd X = generic_state(widened);
+  Eigen::VectorXd V = Eigen::VectorXd::Zero(X.size());
+  expect_same_loads(loads(a, 0.1, X, V), loads(b, 0.1, X, V), tolerance);
+  V(widened.dof_index("ws2.y")) = 0.01;
+  V(widened.dof_index("ws3.yaw")) = 0.003;
+  V(widened.dof_index("bogie2.z")) = 0.02;
+  expect_same_loads(loads(a, 0.2, X, V), loads(b, 0.2, X, V), tolerance);
+}
+
+TEST(IrregularTrack, ConstantGaugeWideningIsAWiderGaugeOnAGridNode) {
+  constant_widening_is_a_wider_gauge(0.005, 1e-9);
+}
+
+TEST(IrregularTrack, ConstantGaugeWideningIsAWiderGaugeBetweenGridNodes) {
+  constant_widening_is_a_wider_gauge(0.0032, 1e-3);
+}
+
+TEST(IrregularTrack, RefusesAGaugeTheTablesDoNotCover) {
   IrregularitySample g;
   g.gauge = 0.002;
-  const VehicleModel model(wagon(), straight_with(constant(g)), 20.0);
-  try {
-    VehicleSystem system(model, 0.0);
-    FAIL() << "a gauge component was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("track/irregularities"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("gauge"), std::string::npos) << e.what();
+  for (const VehicleDescription& d : {wagon(), wagon_for_gauge(0.0, 0.001)}) {
+    const VehicleModel model(d, straight_with(constant(g)), 20.0);
+    try {
+      VehicleSystem system(model, 0.0);
+      FAIL() << "a gauge component the tables do not cover was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("wheelset 'ws1'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("gauge component of track/irregularities"),
+                std::string::npos)
+          << e.what();
+    }
   }
 }
 
-TEST(IrregularTrack, JacobiansMatchCentralDifferences) {
-  // Wavelengths 8–13 m, amplitudes of a few mm, so that every wheelset sees its own values.
-  const auto rails = [](double s) {
+TEST(IrregularTrack, AWheelsetLeavingTheGaugeTablesIsNamed) {
+  IrregularitySample g;
+  g.gauge = -0.003;
+  const VehicleModel model(wagon_for_gauge(-0.003, -0.003), straight_with(constant(g)), 20.0);
+  VehicleSystem system(model, 100.0);
+  Eigen::VectorXd X = Eigen::VectorXd::Zero(model.dof_count()), V = X, f = X;
+  X(model.dof_index("ws3.y")) = 0.03;
+  try {
+    system.force(0.5, X, V, f);
+    FAIL() << "a shift of 30 mm was accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    for (const char* part : {"ws3", "t = 0.5 s", "s = ", "gauge deviation of -3 mm"}) {
+      EXPECT_NE(what.find(part), std::string::npos) << part << " in " << what;
+    }
+  }
+}
+
+// Wavelengths 8–13 m, amplitudes of a few mm, so that every wheelset sees its own values; a
+// gauge component of amplitude `gauge` [m].
+void jacobians_match_central_differences(double gauge) {
+  const auto rails = [gauge](double s) {
     IrregularitySample p;
     p.alignment = 0.003 * std::sin(s / 1.3);
     p.level = 0.004 * std::sin(s / 1.7 + 1.0);
     p.cross_level = 0.003 * std::sin(s / 2.1 + 2.0);
+    p.gauge = gauge * std::sin(s / 1.9 + 0.5);
     return p;
   };
-  const VehicleModel model(wagon(), straight_with(sampled(0.0, 200.0, rails)), 25.0);
+  const VehicleDescription d = gauge == 0.0 ? wagon() : wagon_for_gauge(-gauge, gauge);
+  const VehicleModel model(d, straight_with(sampled(0.0, 200.0, rails)), 25.0);
   const double start = 60.0, t = 0.37;
   VehicleSystem system(model, start);
   // The wheelsets at the perfect-track test's shifts relative to the rails (tread contact, off
-  // the table's grid: its kinks are not the subject here).
+  // the table's grid: its kinks are not the subject here); with a varying gauge at 2.3–3.5 mm,
+  // between the contact jumps, which move with the gauge.
   Eigen::VectorXd X = generic_state(model), V = Eigen::VectorXd::Zero(X.size());
   for (int k = 0; k < 4; ++k) {
     const double s = start + 25.0 * t + model.bodies()[k].x();
     const IrregularitySample p = rails(s);
-    X(model.bodies()[k].dof[kY]) += p.alignment + 0.46 * p.cross_level / 1.5;
+    double& y = X(model.bodies()[k].dof[kY]);
+    if (gauge != 0.0) y = 0.00232 + 0.0004 * k;
+    y += p.alignment + 0.46 * p.cross_level / 1.5;
   }
   V(model.dof_index("ws1.yaw")) = 0.002;
   V(model.dof_index("bogie1.z")) = 0.01;
   testing::expect_force_jacobians_match_differences(system, t, X, V, model.dof_names());
+}
+
+TEST(IrregularTrack, JacobiansMatchCentralDifferences) { jacobians_match_central_differences(0.0); }
+
+TEST(IrregularTrack, JacobiansMatchCentralDifferencesWithAVaryingGauge) {
+  jacobians_match_central_differences(0.001);
 }
 
 // Runs `system` from rest for `duration` [s] with CVODE, calling observe after each step.
