@@ -2,14 +2,17 @@
 // exact functions: away from the ends a sine's error falls at fourth order in the step and its
 // slope's at third; the interpolant's second derivative is continuous across the samples; a
 // straight line is reproduced exactly everywhere (its second derivative is zero, as the natural
-// end conditions ask); bad samples are refused.
+// end conditions ask); bad samples are refused; extent() gives the extremes of the interpolant
+// itself, between the samples too (against a dense evaluation: a step to zero overshoots).
 #include "model/track_irregularity.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 namespace railsim::model {
 namespace {
@@ -66,6 +69,29 @@ TEST(TrackIrregularity, ReproducesAStraightLineEverywhere) {
     EXPECT_NEAR(irr.at(s).value.gauge, 1e-3 * (0.5 + 0.1 * (s + 4.0)), 1e-17) << s;
     EXPECT_NEAR(irr.at(s).slope.gauge, 1e-4, 1e-16) << s;
   }
+}
+
+TEST(TrackIrregularity, ExtentIsTheInterpolantsBetweenTheSamples) {
+  // A step from 0 to 5 mm: the natural spline rings past both levels between the samples.
+  std::vector<IrregularitySample> samples(12);
+  for (int i = 6; i < 12; ++i) samples[i].gauge = 0.005;
+  const TrackIrregularity irr(10.0, 1.0, samples);
+  double lo = 0.0, hi = 0.0;
+  for (double s = 9.0; s <= 23.0; s += 1e-4) {
+    lo = std::min(lo, irr.at(s).value.gauge);
+    hi = std::max(hi, irr.at(s).value.gauge);
+  }
+  ASSERT_LT(lo, -1e-4);  // the overshoot the samples alone miss
+  ASSERT_GT(hi, 0.0051);
+  const auto [e_lo, e_hi] = irr.extent(IrregularityComponent::kGauge);
+  EXPECT_NEAR(e_lo, lo, 1e-10);  // the dense evaluation misses the exact extreme by ~1e-12
+  EXPECT_NEAR(e_hi, hi, 1e-10);
+  EXPECT_LE(e_lo, lo);
+  EXPECT_GE(e_hi, hi);
+  const auto [a_lo, a_hi] = irr.extent(IrregularityComponent::kAlignment);
+  EXPECT_EQ(a_lo, 0.0);
+  EXPECT_EQ(a_hi, 0.0);
+  EXPECT_EQ(TrackIrregularity().extent(IrregularityComponent::kGauge), std::make_pair(0.0, 0.0));
 }
 
 TEST(TrackIrregularity, HoldsTheEndValuesOutside) {
