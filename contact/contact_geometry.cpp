@@ -118,7 +118,18 @@ ContactGeometryTable ContactGeometryTable::build(const Profile& wheel, const Pro
       points[static_cast<std::size_t>(index)] = p;
     }
   }
-  return from_points(std::move(points));
+  return from_points(std::move(points), search.centred_height());
+}
+
+GeometryPoint weighted_sum(const GeometryPoint& a, double wa, const GeometryPoint& b, double wb) {
+  double fa[ContactGeometryTable::kFields], fb[ContactGeometryTable::kFields];
+  ContactGeometryTable::pack(a, fa);
+  ContactGeometryTable::pack(b, fb);
+  for (std::size_t j = 0; j < ContactGeometryTable::kFields; ++j) fa[j] = wa * fa[j] + wb * fb[j];
+  GeometryPoint g;
+  g.y = wa * a.y + wb * b.y;
+  ContactGeometryTable::unpack(fa, g);
+  return g;
 }
 
 double flange_tip_height(const Profile& wheel) {
@@ -152,7 +163,8 @@ ContactGeometryTable ContactGeometryTable::build_to_flange_tip(
                               std::to_string(y_limit * 1e3) + " mm");
 }
 
-ContactGeometryTable ContactGeometryTable::from_points(std::vector<GeometryPoint> points) {
+ContactGeometryTable ContactGeometryTable::from_points(std::vector<GeometryPoint> points,
+                                                       double centred_height) {
   const std::size_t n = points.size();
   if (n < 2) throw std::invalid_argument("contact geometry: a table needs at least two points");
   const double y0 = points.front().y;
@@ -199,6 +211,7 @@ ContactGeometryTable ContactGeometryTable::from_points(std::vector<GeometryPoint
     first = last;
   }
   table.points_ = std::move(points);
+  table.centred_height_ = centred_height;
   return table;
 }
 

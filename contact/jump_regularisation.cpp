@@ -70,7 +70,7 @@ ContactGeometryTable regularise_jumps(const ContactGeometryTable& table, double 
     }
     ContactGeometryTable::unpack(blended, points[i]);
   }
-  return ContactGeometryTable::from_points(std::move(points));
+  return ContactGeometryTable::from_points(std::move(points), table.centred_height());
 }
 
 }  // namespace railsim::contact

@@ -102,6 +102,8 @@ TEST(JumpRegularisation, S1002OnUic60HasNoJumpLeftAndStaysMirrorSymmetric) {
   for (std::size_t i = 0; i + 1 < raw.points().size(); ++i) jumps += raw.jump_interval(i);
   ASSERT_GE(jumps, 2U);  // the bundled pair jumps on the tread and at the flange root
   const ContactGeometryTable smooth = regularise_jumps(raw, 3e-4);
+  ASSERT_GT(raw.centred_height(), 0.0);
+  EXPECT_EQ(smooth.centred_height(), raw.centred_height());  // the lift's datum is kept
   const auto& p = smooth.points();
   const std::size_t n = p.size();
   for (std::size_t i = 0; i + 1 < n; ++i) EXPECT_FALSE(smooth.jump_interval(i)) << p[i].y;
