@@ -208,10 +208,9 @@ int bench_command_run(const ParsedArgs& args) {
     solver::mark_as_results(dir);
     out_dir = dir.string();
   }
+  if (!settings.empty()) return run_target(out_dir, settings);  // the target suite alone
   int status = 0;
-  for (const auto* s : chosen) {
-    status = std::max(status, settings.empty() ? s->run(out_dir) : run_target(out_dir, settings));
-  }
+  for (const auto* s : chosen) status = std::max(status, s->run(out_dir));
   return status;
 }
 

@@ -95,11 +95,10 @@ std::vector<const contact::GaugeGeometryTables*> gauge_tables(const VehicleModel
 }
 
 // Of a geometry read by `at` (y → GeometryPoint) on shifts [y_min, y_max] with step dy [m]: the
-// point at y and the chords of lift and roll over y ± dy (within the range) into g.
+// chords of lift and roll over y ± dy (within the range) into g.
 template <class At>
-void geometry_and_slopes(const At& at, double y, double dy, double y_min, double y_max,
-                         GeometryAtY& g) {
-  g.point = at(y);
+void lift_and_roll_slopes(const At& at, double y, double dy, double y_min, double y_max,
+                          GeometryAtY& g) {
   const double y_lo = std::max(y - dy, y_min);
   const double y_hi = std::min(y + dy, y_max);
   const contact::GeometryPoint lo = at(y_lo), hi = at(y_hi);
@@ -479,16 +478,17 @@ const GeometryAtY& VehicleSystem::geometry_at(double t, int k, double y) {
   }
   g.y = std::numeric_limits<double>::quiet_NaN();
   if (tables == nullptr) {
-    geometry_and_slopes([&](double v) { return table.at(v); }, y, table.step(),
-                        table.points().front().y, table.points().back().y, g);
+    g.point = table.at(y);
+    lift_and_roll_slopes([&](double v) { return table.at(v); }, y, table.step(),
+                         table.points().front().y, table.points().back().y, g);
   } else {
-    const auto [y_min, y_max] = tables->y_range(gauge);
-    geometry_and_slopes([&](double v) { return tables->at(v, gauge); }, y, tables->step(), y_min,
-                        y_max, g);
     contact::GeometryPoint gauge_slope;
-    tables->at(y, gauge, gauge_slope);
+    g.point = tables->at(y, gauge, gauge_slope);
     g.lift_gauge_slope = gauge_slope.lift;
     g.roll_gauge_slope = gauge_slope.roll;
+    const auto [y_min, y_max] = tables->y_range(gauge);
+    lift_and_roll_slopes([&](double v) { return tables->at(v, gauge); }, y, tables->step(), y_min,
+                         y_max, g);
   }
   g.gauge = gauge;
   g.y = y;
